@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.20)
+project(capsflow VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Thin-shell capsules in flow: shell FE library + implicit immersed boundary solver")
+
+# ---- options ---------------------------------------------------------------
+option(CAPSFLOW_BUILD_TESTS    "Build the doctest suites and register them with ctest" ON)
+option(CAPSFLOW_BUILD_APPS     "Build the capsflow program"                          ON)
+option(CAPSFLOW_OPENMP         "Use OpenMP where available"                          ON)
+option(CAPSFLOW_SANITIZE       "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(CAPSFLOW_WITH_GMSH      "gmsh C++ API for .geo/.msh input"                    ON)
+option(CAPSFLOW_NATIVE         "Tune for this machine (-march=native)"                OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
+include(CapsflowDeps)      # Eigen, SuiteSparse, FFTW, gmsh, OpenMP, CLI11, toml++, json, doctest
+include(CapsflowTargets)   # capsflow_add_module(), capsflow_add_tests(), warning flags
+
+if(CAPSFLOW_BUILD_TESTS)
+  enable_testing()
+endif()
+
+# ---- modules (dependencies one way: meshes <- shell <- coupling -> fluid) ----
+add_subdirectory(common)
+add_subdirectory(meshes)
+add_subdirectory(shell)
+add_subdirectory(fluid)
+add_subdirectory(coupling)
+if(CAPSFLOW_BUILD_APPS)
+  add_subdirectory(apps)
+  add_subdirectory(verification)
+endif()
+
+# ---- install + package config ------------------------------------------------
+include(CMakePackageConfigHelpers)
+install(EXPORT capsflowTargets NAMESPACE capsflow:: FILE capsflowTargets.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/capsflow)
+configure_package_config_file(cmake/capsflowConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/capsflowConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/capsflow)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/capsflowConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/capsflowConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/capsflowConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/capsflow)

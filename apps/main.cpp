@@ -1,0 +1,55 @@
+// capsflow — thin-shell capsules in flow. One program, one subcommand per apps/cmd_*.cpp file.
+//   capsflow --help            list subcommands
+//   capsflow mesh --help       options of one subcommand
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "apps/command.hpp"
+#include "common/error.hpp"
+
+namespace capsflow::app {
+std::vector<Command>& registry() {
+  static std::vector<Command> r;
+  return r;
+}
+}  // namespace capsflow::app
+
+int main(int argc, char** argv) {
+  using namespace capsflow::app;
+  CLI::App app{"capsflow: liquid capsules enclosed by thin Kirchhoff-Love shells in flow (Le & Tan 2010)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "capsflow 0.1.0");
+  std::map<std::string, CLI::App*> groups;
+  for (const Command& c : registry()) {
+    std::istringstream words(c.name);
+    std::string first, second;
+    words >> first >> second;
+    CLI::App* parent = &app;
+    std::string leaf = first;
+    if (!second.empty()) {
+      auto it = groups.find(first);
+      if (it == groups.end()) {
+        CLI::App* g = app.add_subcommand(first, first == "bench" ? "benchmarks (run time against error)"
+                                                                 : "verification programs");
+        g->require_subcommand(1);
+        it = groups.emplace(first, g).first;
+      }
+      parent = it->second;
+      leaf = second;
+    }
+    c.setup(*parent->add_subcommand(leaf, c.summary));
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const capsflow::Error& e) {
+    std::cerr << "capsflow: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "capsflow: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

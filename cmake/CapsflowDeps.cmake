@@ -1,0 +1,46 @@
+# Third-party dependencies, all from Debian 12 packages (scripts/bootstrap.sh installs them).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+
+# SuiteSparse 5.x on Debian ships no CMake config: find CHOLMOD / UMFPACK by hand.
+find_path(SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+foreach(lib cholmod umfpack amd colamd camd ccolamd suitesparseconfig)
+  find_library(SUITESPARSE_${lib}_LIBRARY ${lib} REQUIRED)
+endforeach()
+if(NOT TARGET capsflow_suitesparse)
+  add_library(capsflow_suitesparse INTERFACE)
+  target_include_directories(capsflow_suitesparse INTERFACE ${SUITESPARSE_INCLUDE_DIR})
+  target_link_libraries(capsflow_suitesparse INTERFACE
+    ${SUITESPARSE_cholmod_LIBRARY} ${SUITESPARSE_umfpack_LIBRARY} ${SUITESPARSE_amd_LIBRARY}
+    ${SUITESPARSE_colamd_LIBRARY} ${SUITESPARSE_camd_LIBRARY} ${SUITESPARSE_ccolamd_LIBRARY}
+    ${SUITESPARSE_suitesparseconfig_LIBRARY})
+  install(TARGETS capsflow_suitesparse EXPORT capsflowTargets)
+endif()
+
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_library(FFTW3_THREADS_LIBRARY fftw3_threads REQUIRED)
+
+if(CAPSFLOW_WITH_GMSH)
+  find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+  find_library(GMSH_LIBRARY gmsh REQUIRED)
+endif()
+
+if(CAPSFLOW_OPENMP)
+  find_package(OpenMP)
+endif()
+
+find_package(nlohmann_json 3 REQUIRED)
+if(CAPSFLOW_BUILD_APPS)
+  find_package(CLI11 REQUIRED)
+  find_package(tomlplusplus REQUIRED)
+endif()
+if(CAPSFLOW_BUILD_TESTS)
+  find_package(doctest REQUIRED)
+  include(doctest)
+endif()
+# Plots and read-back tests use Debian's python3 (matplotlib, numpy, meshio live there), not a
+# python that may come first on PATH.
+if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "python with numpy/matplotlib/meshio")
+endif()
+find_package(Python3 COMPONENTS Interpreter)

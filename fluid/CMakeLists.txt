@@ -1,0 +1,1 @@
+# fluid: see DESIGN.md; populated by its issue.

@@ -1,0 +1,1 @@
+# shell: see DESIGN.md; populated by its issue.
