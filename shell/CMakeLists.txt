@@ -1,1 +1,18 @@
-# shell: see DESIGN.md; populated by its issue.
+# shell: the Kirchhoff-Love thin-shell FE library (depends on meshes only).
+#   layer 1 basis/quadrature (meshes/p2_basis, meshes/triangle_quadrature, thickness_rule.hpp)
+#   layer 2 kinematics.hpp, material.hpp, reference_geometry.hpp
+#   layer 3 element_kernel.hpp, element_tangent.hpp
+#   layer 4 shell_model (assembly), enclosed_volume, ib_force, static_solver
+set(CAPSFLOW_SHELL_DEPS capsflow::meshes capsflow::common Eigen3::Eigen capsflow_suitesparse)
+if(TARGET OpenMP::OpenMP_CXX)
+  list(APPEND CAPSFLOW_SHELL_DEPS OpenMP::OpenMP_CXX)
+endif()
+capsflow_add_module(shell
+  SOURCES shell_model.cpp
+  HEADERS thickness_rule.hpp kinematics.hpp material.hpp reference_geometry.hpp element_kernel.hpp
+          element_tangent.hpp shell_model.hpp
+  DEPS ${CAPSFLOW_SHELL_DEPS})
+
+capsflow_add_tests(shell_unit LABEL unit
+  SOURCES tests/test_material.cpp tests/test_element.cpp
+  DEPS capsflow::shell)

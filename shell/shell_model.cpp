@@ -1,0 +1,202 @@
+#include "shell/shell_model.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "common/error.hpp"
+#include "shell/element_tangent.hpp"
+
+namespace capsflow::shell {
+
+namespace {
+template <class F>
+auto with_law(const Material& m, F&& f) {
+  return std::visit([&](const auto& law) { return f(law); }, m);
+}
+}  // namespace
+
+std::string material_name(const Material& m) {
+  if (const auto* mr = std::get_if<MooneyRivlin>(&m)) return mr->c2 == 0.0 ? "neo-hookean" : "mooney-rivlin";
+  return "skalak";
+}
+
+ShellModel::ShellModel(const meshes::SurfaceMesh& reference, const ShellOptions& options)
+    : reference_(reference), opt_(options), rule_(meshes::triangle_rule(options.quadrature_degree)) {
+  if (!(opt_.thickness > 0)) throw Error("shell thickness must be positive, got " + std::to_string(opt_.thickness));
+  if (opt_.thickness_points != 1 && opt_.thickness_points != 3 && opt_.thickness_points != 5)
+    throw Error("thickness_points must be 1, 3 or 5, got " + std::to_string(opt_.thickness_points));
+  if (reference_.num_elements() == 0) throw Error(reference_.source, 0, "mesh has no elements");
+  const std::vector<ThicknessPoint> thick =
+      opt_.thickness_points == 1 ? std::vector<ThicknessPoint>{{0.0, opt_.thickness}}
+                                 : simpson_rule(opt_.thickness, opt_.thickness_points);
+  auto table = [&](const meshes::P2Basis& b) {
+    std::vector<meshes::P2Values> v;
+    for (const auto& q : rule_.points) v.push_back(b.eval(q.xi1, q.xi2));
+    return v;
+  };
+  const int ne = reference_.num_elements();
+  if (opt_.basis == BasisKind::Lagrange) {
+    bases_.push_back(table(meshes::P2Basis()));
+  } else {
+    bases_.reserve(ne);
+    for (int e = 0; e < ne; ++e)
+      bases_.push_back(table(meshes::P2Basis(meshes::P2Basis::pozrikidis_params(reference_.element_nodes(e)))));
+  }
+  refs_.reserve(ne);
+  for (int e = 0; e < ne; ++e) {
+    const auto& basis = bases_[opt_.basis == BasisKind::Lagrange ? 0 : e];
+    refs_.push_back(make_element_ref(reference_.element_nodes(e), basis, rule_, thick));
+    for (const RefPoint& r : refs_.back().points)
+      if (!(r.w_j > 0) || !std::isfinite(r.w_j))
+        throw Error(reference_.source, 0, "element " + std::to_string(e) + " is degenerate in the reference mesh");
+  }
+  // node -> (element, local) CSR, in increasing element order (fixes the summation order)
+  const int nn = reference_.num_nodes();
+  node_off_.assign(nn + 1, 0);
+  for (const auto& el : reference_.elems)
+    for (int a : el) ++node_off_[a + 1];
+  std::partial_sum(node_off_.begin(), node_off_.end(), node_off_.begin());
+  node_entries_.resize(node_off_[nn]);
+  std::vector<int> fill(node_off_.begin(), node_off_.end() - 1);
+  for (int e = 0; e < ne; ++e)
+    for (int a = 0; a < 6; ++a) node_entries_[fill[reference_.elems[e][a]]++] = 6 * e + a;
+  fe_.resize(ne);
+  ee_.resize(ne);
+}
+
+ElementNodes<double> ShellModel::nodes(const Points& x, int e) const {
+  ElementNodes<double> X;
+  for (int a = 0; a < 6; ++a) X.row(a) = x.row(reference_.elems[e][a]);
+  return X;
+}
+
+void ShellModel::gather(const std::vector<ElementNodes<double>>& fe, Points& f) const {
+  const int nn = num_nodes();
+  f.resize(nn, 3);
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < nn; ++i) {
+    Eigen::RowVector3d s = Eigen::RowVector3d::Zero();
+    for (int k = node_off_[i]; k < node_off_[i + 1]; ++k) s += fe[node_entries_[k] / 6].row(node_entries_[k] % 6);
+    f.row(i) = s;
+  }
+}
+
+double ShellModel::energy(const Points& x) const {
+  const int ne = reference_.num_elements();
+  with_law(opt_.material, [&](const auto& law) {
+#pragma omp parallel for schedule(static)
+    for (int e = 0; e < ne; ++e) ee_[e] = element_energy<double>(nodes(x, e), refs_[e], law);
+    return 0;
+  });
+  return std::accumulate(ee_.begin(), ee_.end(), 0.0);
+}
+
+double ShellModel::internal_force(const Points& x, Points& f) const {
+  const int ne = reference_.num_elements();
+  with_law(opt_.material, [&](const auto& law) {
+#pragma omp parallel for schedule(static)
+    for (int e = 0; e < ne; ++e) ee_[e] = element_force<double>(nodes(x, e), refs_[e], law, fe_[e]);
+    return 0;
+  });
+  gather(fe_, f);
+  return std::accumulate(ee_.begin(), ee_.end(), 0.0);
+}
+
+void ShellModel::internal_force_frozen_eta(const Points& x, const std::vector<double>& eta, Points& f) const {
+  const int ne = reference_.num_elements();
+  const int nq = points_per_element();
+  if (static_cast<int>(eta.size()) != ne * nq) throw Error("internal_force_frozen_eta: eta has the wrong size");
+  with_law(opt_.material, [&](const auto& law) {
+    for (int e = 0; e < ne; ++e)
+      element_force<double>(nodes(x, e), refs_[e], law, fe_[e], EtaMode::Frozen, eta.data() + e * nq);
+    return 0;
+  });
+  gather(fe_, f);
+}
+
+double ShellModel::energy_frozen_eta(const Points& x, const std::vector<double>& eta) const {
+  const int ne = reference_.num_elements();
+  const int nq = points_per_element();
+  if (static_cast<int>(eta.size()) != ne * nq) throw Error("energy_frozen_eta: eta has the wrong size");
+  double E = 0;
+  with_law(opt_.material, [&](const auto& law) {
+    for (int e = 0; e < ne; ++e)
+      E += element_energy<double>(nodes(x, e), refs_[e], law, EtaMode::Frozen, eta.data() + e * nq);
+    return 0;
+  });
+  return E;
+}
+
+std::vector<double> ShellModel::quadrature_eta(const Points& x) const {
+  const int nq = points_per_element();
+  std::vector<double> eta(static_cast<std::size_t>(reference_.num_elements()) * nq);
+  for (int e = 0; e < reference_.num_elements(); ++e) {
+    const ElementNodes<double> X = nodes(x, e);
+    for (int k = 0; k < nq; ++k)
+      eta[e * nq + k] = closure_eta(mid_surface<double>(X, (*refs_[e].basis)[k]), refs_[e].points[k]);
+  }
+  return eta;
+}
+
+std::vector<Resultants<double>> ShellModel::element_resultants(const Points& x, int e) const {
+  std::vector<Resultants<double>> out;
+  const ElementNodes<double> X = nodes(x, e);
+  with_law(opt_.material, [&](const auto& law) {
+    for (int k = 0; k < points_per_element(); ++k) {
+      const MidSurface<double> s = mid_surface<double>(X, (*refs_[e].basis)[k]);
+      out.push_back(point_resultants(s, refs_[e].points[k], law, closure_eta(s, refs_[e].points[k])));
+    }
+    return 0;
+  });
+  return out;
+}
+
+void ShellModel::build_pattern() const {
+  const int ne = reference_.num_elements();
+  const int n = num_dofs();
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(static_cast<std::size_t>(ne) * 324);
+  for (const auto& el : reference_.elems)
+    for (int a = 0; a < 6; ++a)
+      for (int b = 0; b < 6; ++b)
+        for (int c = 0; c < 3; ++c)
+          for (int d = 0; d < 3; ++d) trip.emplace_back(3 * el[a] + c, 3 * el[b] + d, 0.0);
+  K_.resize(n, n);
+  K_.setFromTriplets(trip.begin(), trip.end());
+  K_.makeCompressed();
+  scatter_.resize(static_cast<std::size_t>(ne) * 324);
+  for (int e = 0; e < ne; ++e)
+    for (int a = 0; a < 6; ++a)
+      for (int b = 0; b < 6; ++b)
+        for (int c = 0; c < 3; ++c)
+          for (int d = 0; d < 3; ++d) {
+            const int row = 3 * reference_.elems[e][a] + c, col = 3 * reference_.elems[e][b] + d;
+            const int* begin = K_.innerIndexPtr() + K_.outerIndexPtr()[col];
+            const int* end = K_.innerIndexPtr() + K_.outerIndexPtr()[col + 1];
+            scatter_[static_cast<std::size_t>(e) * 324 + (3 * a + c) * 18 + (3 * b + d)] =
+                static_cast<int>(std::lower_bound(begin, end, row) - K_.innerIndexPtr());
+          }
+}
+
+const SparseMatrix& ShellModel::tangent(const Points& x, Points* f, double* energy) const {
+  if (K_.nonZeros() == 0) build_pattern();
+  const int ne = reference_.num_elements();
+  std::vector<ElementMatrix, Eigen::aligned_allocator<ElementMatrix>> Ke(ne);
+  with_law(opt_.material, [&](const auto& law) {
+#pragma omp parallel for schedule(static)
+    for (int e = 0; e < ne; ++e) element_tangent(nodes(x, e), refs_[e], law, Ke[e], &fe_[e], &ee_[e]);
+    return 0;
+  });
+  double* val = K_.valuePtr();
+  std::fill(val, val + K_.nonZeros(), 0.0);
+  for (int e = 0; e < ne; ++e) {
+    const int* map = scatter_.data() + static_cast<std::size_t>(e) * 324;
+    for (int r = 0; r < 18; ++r)
+      for (int c = 0; c < 18; ++c) val[map[r * 18 + c]] += Ke[e](r, c);
+  }
+  if (f) gather(fe_, *f);
+  if (energy) *energy = std::accumulate(ee_.begin(), ee_.end(), 0.0);
+  return K_;
+}
+
+}  // namespace capsflow::shell

@@ -1,0 +1,70 @@
+#pragma once
+// ShellModel: the assembled Kirchhoff-Love shell on a reference SurfaceMesh — total strain
+// energy, global internal force f^int = dE/dx (eq. 64) and its sparse consistent tangent.
+// Elements are processed in parallel (OpenMP); results do not depend on the thread count
+// (element results are gathered in a fixed order). Not safe to call from two threads at once.
+#include <vector>
+
+#include <Eigen/Sparse>
+
+#include "meshes/surface_mesh.hpp"
+#include "shell/element_kernel.hpp"
+#include "shell/material.hpp"
+
+namespace capsflow::shell {
+
+using meshes::Points;
+using SparseMatrix = Eigen::SparseMatrix<double>;  // column-major; dof 3*I + c
+
+enum class BasisKind { Lagrange, Pozrikidis };
+
+struct ShellOptions {
+  double thickness = 0.02;                      // h-bar
+  Material material = MooneyRivlin{20.0, 10.0};
+  int quadrature_degree = 4;                    // triangle rule degree (6 points)
+  int thickness_points = 3;                     // 3 or 5 (Simpson), 1 = membrane only (no bending)
+  BasisKind basis = BasisKind::Lagrange;
+};
+
+class ShellModel {
+public:
+  ShellModel(const meshes::SurfaceMesh& reference, const ShellOptions& options);
+
+  int num_nodes() const { return reference_.num_nodes(); }
+  int num_dofs() const { return 3 * num_nodes(); }
+  const meshes::SurfaceMesh& reference() const { return reference_; }
+  const ShellOptions& options() const { return opt_; }
+
+  double energy(const Points& x) const;
+  // f = dE/dx (paper's internal force). Returns the energy.
+  double internal_force(const Points& x, Points& f) const;
+  // K = d^2E/dx^2 on a fixed sparsity pattern (built once). Optionally also f and E.
+  const SparseMatrix& tangent(const Points& x, Points* f = nullptr, double* energy = nullptr) const;
+
+  // Resultants, eta and energy density at every quadrature point of element e.
+  std::vector<Resultants<double>> element_resultants(const Points& x, int e) const;
+  // Paper's (64) with eta frozen at the given per-quadrature-point values (for verification).
+  void internal_force_frozen_eta(const Points& x, const std::vector<double>& eta, Points& f) const;
+  double energy_frozen_eta(const Points& x, const std::vector<double>& eta) const;
+  std::vector<double> quadrature_eta(const Points& x) const;  // eta at all quadrature points
+  int points_per_element() const { return static_cast<int>(rule_.points.size()); }
+
+private:
+  ElementNodes<double> nodes(const Points& x, int e) const;
+  void gather(const std::vector<ElementNodes<double>>& fe, Points& f) const;
+  void build_pattern() const;
+
+  meshes::SurfaceMesh reference_;
+  ShellOptions opt_;
+  meshes::TriangleRule rule_;
+  std::vector<std::vector<meshes::P2Values>> bases_;  // one table (Lagrange) or one per element
+  std::vector<ElementRef> refs_;
+  std::vector<int> node_off_, node_entries_;           // node -> (element * 6 + local) CSR
+
+  mutable std::vector<ElementNodes<double>> fe_;       // scratch
+  mutable std::vector<double> ee_;
+  mutable SparseMatrix K_;
+  mutable std::vector<int> scatter_;                   // element entry -> position in K_ values
+};
+
+}  // namespace capsflow::shell

@@ -1,0 +1,181 @@
+// Property tests of the assembled shell: force = gradient of the energy (every law, with and
+// without bending), (64) with frozen eta = gradient at fixed eta, tangent = derivative of the
+// force and symmetric, invariance under rigid motions, zero force in the reference state, and
+// the flat-patch test (exact membrane tension, interior equilibrium).
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+
+#include "shell/shell_model.hpp"
+#include "shell/tests/test_support.hpp"
+
+using namespace capsflow;
+using namespace capsflow::shell;
+using capsflow::shell::testing::random_deformation;
+
+namespace {
+
+struct Case {
+  std::string name;
+  Material law;
+  int layers;
+};
+
+const Case kCases[] = {
+    {"mooney-rivlin, bending", MooneyRivlin{20, 10}, 3},
+    {"neo-hookean, bending, 5 layers", MooneyRivlin::neo_hookean(30), 5},
+    {"skalak, bending", Skalak{10, 5}, 3},
+    {"mooney-rivlin, membrane", MooneyRivlin{20, 10}, 1},
+    {"skalak, membrane", Skalak{10, 5}, 1},
+};
+
+ShellModel sphere_model(const Case& c, double h = 0.05, BasisKind basis = BasisKind::Lagrange) {
+  ShellOptions o;
+  o.thickness = h;
+  o.material = c.law;
+  o.thickness_points = c.layers;
+  o.basis = basis;
+  return ShellModel(meshes::make_sphere(meshes::SphereBase::Octahedron, 1), o);
+}
+
+double max_abs(const Points& p) { return p.cwiseAbs().maxCoeff(); }
+
+}  // namespace
+
+TEST_CASE("internal force is the gradient of the strain energy (central differences)") {
+  for (const Case& c : kCases) {
+    for (BasisKind basis : {BasisKind::Lagrange, BasisKind::Pozrikidis}) {
+      CAPTURE(c.name);
+      const ShellModel model = sphere_model(c, 0.05, basis);
+      const Points x = random_deformation(model.reference().x, 0.15, 7);
+      Points f;
+      const double E = model.internal_force(x, f);
+      CHECK(E == doctest::Approx(model.energy(x)).epsilon(1e-14));
+      const double scale = max_abs(f), h = 1e-6;
+      double worst = 0;
+      for (int i = 0; i < x.rows(); ++i)
+        for (int d = 0; d < 3; ++d) {
+          Points xp = x, xm = x;
+          xp(i, d) += h;
+          xm(i, d) -= h;
+          worst = std::max(worst, std::abs((model.energy(xp) - model.energy(xm)) / (2 * h) - f(i, d)));
+        }
+      MESSAGE(c.name << ": max |dE/dx - f| / max|f| = " << worst / scale);
+      CHECK(worst < 1e-6 * scale);
+    }
+  }
+}
+
+TEST_CASE("eq. (64) with frozen eta is the gradient at fixed eta; the closure adds a small term") {
+  const ShellModel model = sphere_model(kCases[0]);
+  const Points x = random_deformation(model.reference().x, 0.15, 11);
+  const std::vector<double> eta = model.quadrature_eta(x);
+  Points f64, f;
+  model.internal_force_frozen_eta(x, eta, f64);
+  model.internal_force(x, f);
+  auto frozen_energy = [&](const Points& y) { return model.energy_frozen_eta(y, eta); };
+  const double h = 1e-6, scale = max_abs(f64);
+  double worst = 0;
+  for (int i = 0; i < x.rows(); i += 3)
+    for (int d = 0; d < 3; ++d) {
+      Points xp = x, xm = x;
+      xp(i, d) += h;
+      xm(i, d) -= h;
+      worst = std::max(worst, std::abs((frozen_energy(xp) - frozen_energy(xm)) / (2 * h) - f64(i, d)));
+    }
+  CHECK(worst < 1e-6 * scale);
+  const double diff = (f - f64).cwiseAbs().maxCoeff() / scale;
+  MESSAGE("relative difference of the exact gradient and (64) at frozen eta: " << diff);
+  CHECK(diff > 0);
+  CHECK(diff < 0.05);
+}
+
+TEST_CASE("tangent is the derivative of the force and symmetric") {
+  for (const Case& c : kCases) {
+    CAPTURE(c.name);
+    const ShellModel model = sphere_model(c);
+    const Points x = random_deformation(model.reference().x, 0.15, 3);
+    Points f0;
+    double E0 = 0;
+    const SparseMatrix K = model.tangent(x, &f0, &E0);
+    Points f;
+    CHECK(E0 == doctest::Approx(model.internal_force(x, f)).epsilon(1e-14));
+    CHECK((f - f0).cwiseAbs().maxCoeff() < 1e-12 * max_abs(f));
+    const SparseMatrix Kt = K.transpose();
+    CHECK((K - Kt).norm() < 1e-10 * K.norm());
+    const Eigen::MatrixXd Kd(K);
+    const double h = 1e-6;
+    double worst = 0;
+    for (int i = 0; i < x.rows(); i += 2)
+      for (int d = 0; d < 3; ++d) {
+        Points xp = x, xm = x, fp, fm;
+        xp(i, d) += h;
+        xm(i, d) -= h;
+        model.internal_force(xp, fp);
+        model.internal_force(xm, fm);
+        const Eigen::Map<const Eigen::VectorXd> dp(fp.data(), fp.size()), dm(fm.data(), fm.size());
+        worst = std::max(worst, ((dp - dm) / (2 * h) - Kd.col(3 * i + d)).cwiseAbs().maxCoeff());
+      }
+    MESSAGE(c.name << ": max |df/dx - K| / max|K| = " << worst / Kd.cwiseAbs().maxCoeff());
+    CHECK(worst < 1e-6 * Kd.cwiseAbs().maxCoeff());
+  }
+}
+
+TEST_CASE("rigid motions: energy unchanged, forces rotate, total force and torque vanish") {
+  for (const Case& c : kCases) {
+    CAPTURE(c.name);
+    const ShellModel model = sphere_model(c);
+    Points f;
+    model.internal_force(model.reference().x, f);
+    CHECK(max_abs(f) < 1e-11);  // stress-free reference
+    CHECK(std::abs(model.energy(model.reference().x)) < 1e-13);
+    const Points x = random_deformation(model.reference().x, 0.15, 5);
+    const double E = model.internal_force(x, f);
+    const Eigen::Matrix3d Q = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, -0.5).normalized()).toRotationMatrix();
+    const Eigen::RowVector3d shift(0.3, -1.2, 2.0);
+    Points y = (x * Q.transpose()).rowwise() + shift, g;
+    CHECK(model.internal_force(y, g) == doctest::Approx(E).epsilon(1e-12));
+    CHECK((g - f * Q.transpose()).cwiseAbs().maxCoeff() < 1e-10 * max_abs(f));
+    Eigen::Vector3d F = Eigen::Vector3d::Zero(), M = Eigen::Vector3d::Zero();
+    for (int i = 0; i < x.rows(); ++i) {
+      F += f.row(i).transpose();
+      M += Eigen::Vector3d(x.row(i)).cross(Eigen::Vector3d(f.row(i)));
+    }
+    CHECK(F.norm() < 1e-11 * max_abs(f) * x.rows());
+    CHECK(M.norm() < 1e-11 * max_abs(f) * x.rows());
+  }
+}
+
+TEST_CASE("flat patch under uniform stretch: interior equilibrium and exact edge tension") {
+  const double l1 = 1.4, l2 = 0.9, h = 0.02, E = 3.0, lx = 2.0, ly = 1.0;
+  for (const Case& c : {Case{"neo-hookean", MooneyRivlin::neo_hookean(E), 3}, Case{"skalak", Skalak{E, 10}, 3},
+                        Case{"mooney-rivlin", MooneyRivlin{20, 10}, 5}}) {
+    CAPTURE(c.name);
+    ShellOptions o;
+    o.thickness = h;
+    o.material = c.law;
+    o.thickness_points = c.layers;
+    const meshes::SurfaceMesh patch = testing::flat_patch(4, 3, lx, ly);
+    const ShellModel model(patch, o);
+    Points x = patch.x;
+    x.col(0) *= l1;
+    x.col(1) *= l2;
+    Points f;
+    model.internal_force(x, f);
+    // closed-form tension T1 (per deformed length) from the law's principal stresses
+    const double t = l1 * l1 + l2 * l2, d = l1 * l1 * l2 * l2;
+    const auto se = std::visit([&](const auto& law) { return law.reduced(t, d); }, c.law);
+    const double T1 = 2 * (se.W_t * l1 * l1 + se.W_d * d) * h / (l1 * l2);
+    double edge = 0, interior = 0;
+    for (int i = 0; i < x.rows(); ++i) {
+      const double X = patch.x(i, 0), Y = patch.x(i, 1);
+      const bool on_boundary = X < 1e-12 || X > lx - 1e-12 || Y < 1e-12 || Y > ly - 1e-12;
+      if (!on_boundary) interior = std::max(interior, f.row(i).norm());
+      if (X > lx - 1e-12) edge += f(i, 0);
+      CHECK(std::abs(f(i, 2)) < 1e-12);
+    }
+    CHECK(interior < 1e-11 * std::abs(T1));
+    CHECK(edge == doctest::Approx(T1 * l2 * ly).epsilon(1e-12));
+  }
+}
