@@ -35,8 +35,8 @@ add_subdirectory(shell)
 add_subdirectory(fluid)
 add_subdirectory(coupling)
 if(CAPSFLOW_BUILD_APPS)
-  add_subdirectory(apps)
   add_subdirectory(verification)
+  add_subdirectory(apps)
 endif()
 
 # ---- install + package config ------------------------------------------------

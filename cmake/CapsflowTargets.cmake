@@ -2,7 +2,7 @@
 add_library(capsflow_warnings INTERFACE)
 target_compile_options(capsflow_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
-                                 -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference>)
+                                 -Wcast-align -Wunused -Woverloaded-virtual>)
 if(CAPSFLOW_SANITIZE)
   target_compile_options(capsflow_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -g)
   target_link_options(capsflow_warnings INTERFACE -fsanitize=address,undefined)

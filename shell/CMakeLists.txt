@@ -8,9 +8,9 @@ if(TARGET OpenMP::OpenMP_CXX)
   list(APPEND CAPSFLOW_SHELL_DEPS OpenMP::OpenMP_CXX)
 endif()
 capsflow_add_module(shell
-  SOURCES shell_model.cpp
+  SOURCES shell_model.cpp element_pattern.cpp element_gather.cpp enclosed_volume.cpp static_solver.cpp
   HEADERS thickness_rule.hpp kinematics.hpp material.hpp reference_geometry.hpp element_kernel.hpp
-          element_tangent.hpp shell_model.hpp
+          element_tangent.hpp element_pattern.hpp element_gather.hpp shell_model.hpp enclosed_volume.hpp static_solver.hpp
   DEPS ${CAPSFLOW_SHELL_DEPS})
 
 capsflow_add_tests(shell_unit LABEL unit

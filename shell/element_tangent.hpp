@@ -4,11 +4,11 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "shell/element_kernel.hpp"
+#include "shell/element_pattern.hpp"  // ElementMatrix: dofs (node 0: x y z, node 1: ...)
 
 namespace capsflow::shell {
 
 using Dual18 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 18, 1>>;
-using ElementMatrix = Eigen::Matrix<double, 18, 18>;  // dofs ordered (node 0: x y z, node 1: ...)
 
 template <class Law>
 void element_tangent(const ElementNodes<double>& X, const ElementRef& ref, const Law& law, ElementMatrix& K,

@@ -1,6 +1,6 @@
 #include "shell/shell_model.hpp"
 
-#include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "common/error.hpp"
@@ -21,7 +21,7 @@ std::string material_name(const Material& m) {
 }
 
 ShellModel::ShellModel(const meshes::SurfaceMesh& reference, const ShellOptions& options)
-    : reference_(reference), opt_(options), rule_(meshes::triangle_rule(options.quadrature_degree)) {
+    : reference_(reference), opt_(options), rule_(meshes::triangle_rule(options.quadrature_degree)), gather_(reference) {
   if (!(opt_.thickness > 0)) throw Error("shell thickness must be positive, got " + std::to_string(opt_.thickness));
   if (opt_.thickness_points != 1 && opt_.thickness_points != 3 && opt_.thickness_points != 5)
     throw Error("thickness_points must be 1, 3 or 5, got " + std::to_string(opt_.thickness_points));
@@ -50,16 +50,6 @@ ShellModel::ShellModel(const meshes::SurfaceMesh& reference, const ShellOptions&
       if (!(r.w_j > 0) || !std::isfinite(r.w_j))
         throw Error(reference_.source, 0, "element " + std::to_string(e) + " is degenerate in the reference mesh");
   }
-  // node -> (element, local) CSR, in increasing element order (fixes the summation order)
-  const int nn = reference_.num_nodes();
-  node_off_.assign(nn + 1, 0);
-  for (const auto& el : reference_.elems)
-    for (int a : el) ++node_off_[a + 1];
-  std::partial_sum(node_off_.begin(), node_off_.end(), node_off_.begin());
-  node_entries_.resize(node_off_[nn]);
-  std::vector<int> fill(node_off_.begin(), node_off_.end() - 1);
-  for (int e = 0; e < ne; ++e)
-    for (int a = 0; a < 6; ++a) node_entries_[fill[reference_.elems[e][a]]++] = 6 * e + a;
   fe_.resize(ne);
   ee_.resize(ne);
 }
@@ -70,16 +60,7 @@ ElementNodes<double> ShellModel::nodes(const Points& x, int e) const {
   return X;
 }
 
-void ShellModel::gather(const std::vector<ElementNodes<double>>& fe, Points& f) const {
-  const int nn = num_nodes();
-  f.resize(nn, 3);
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < nn; ++i) {
-    Eigen::RowVector3d s = Eigen::RowVector3d::Zero();
-    for (int k = node_off_[i]; k < node_off_[i + 1]; ++k) s += fe[node_entries_[k] / 6].row(node_entries_[k] % 6);
-    f.row(i) = s;
-  }
-}
+void ShellModel::gather(const std::vector<ElementNodes<double>>& fe, Points& f) const { gather_.gather(fe, f); }
 
 double ShellModel::energy(const Points& x) const {
   const int ne = reference_.num_elements();
@@ -151,49 +132,17 @@ std::vector<Resultants<double>> ShellModel::element_resultants(const Points& x, 
   return out;
 }
 
-void ShellModel::build_pattern() const {
-  const int ne = reference_.num_elements();
-  const int n = num_dofs();
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(static_cast<std::size_t>(ne) * 324);
-  for (const auto& el : reference_.elems)
-    for (int a = 0; a < 6; ++a)
-      for (int b = 0; b < 6; ++b)
-        for (int c = 0; c < 3; ++c)
-          for (int d = 0; d < 3; ++d) trip.emplace_back(3 * el[a] + c, 3 * el[b] + d, 0.0);
-  K_.resize(n, n);
-  K_.setFromTriplets(trip.begin(), trip.end());
-  K_.makeCompressed();
-  scatter_.resize(static_cast<std::size_t>(ne) * 324);
-  for (int e = 0; e < ne; ++e)
-    for (int a = 0; a < 6; ++a)
-      for (int b = 0; b < 6; ++b)
-        for (int c = 0; c < 3; ++c)
-          for (int d = 0; d < 3; ++d) {
-            const int row = 3 * reference_.elems[e][a] + c, col = 3 * reference_.elems[e][b] + d;
-            const int* begin = K_.innerIndexPtr() + K_.outerIndexPtr()[col];
-            const int* end = K_.innerIndexPtr() + K_.outerIndexPtr()[col + 1];
-            scatter_[static_cast<std::size_t>(e) * 324 + (3 * a + c) * 18 + (3 * b + d)] =
-                static_cast<int>(std::lower_bound(begin, end, row) - K_.innerIndexPtr());
-          }
-}
-
 const SparseMatrix& ShellModel::tangent(const Points& x, Points* f, double* energy) const {
-  if (K_.nonZeros() == 0) build_pattern();
+  if (!pattern_) pattern_ = std::make_unique<ElementPattern>(reference_);
   const int ne = reference_.num_elements();
-  std::vector<ElementMatrix, Eigen::aligned_allocator<ElementMatrix>> Ke(ne);
+  Ke_.resize(ne);
+  auto& Ke = Ke_;
   with_law(opt_.material, [&](const auto& law) {
 #pragma omp parallel for schedule(static)
     for (int e = 0; e < ne; ++e) element_tangent(nodes(x, e), refs_[e], law, Ke[e], &fe_[e], &ee_[e]);
     return 0;
   });
-  double* val = K_.valuePtr();
-  std::fill(val, val + K_.nonZeros(), 0.0);
-  for (int e = 0; e < ne; ++e) {
-    const int* map = scatter_.data() + static_cast<std::size_t>(e) * 324;
-    for (int r = 0; r < 18; ++r)
-      for (int c = 0; c < 18; ++c) val[map[r * 18 + c]] += Ke[e](r, c);
-  }
+  pattern_->assemble(Ke, K_);
   if (f) gather(fe_, *f);
   if (energy) *energy = std::accumulate(ee_.begin(), ee_.end(), 0.0);
   return K_;

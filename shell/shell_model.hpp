@@ -3,18 +3,20 @@
 // energy, global internal force f^int = dE/dx (eq. 64) and its sparse consistent tangent.
 // Elements are processed in parallel (OpenMP); results do not depend on the thread count
 // (element results are gathered in a fixed order). Not safe to call from two threads at once.
+#include <memory>
 #include <vector>
 
 #include <Eigen/Sparse>
 
 #include "meshes/surface_mesh.hpp"
+#include "shell/element_gather.hpp"
 #include "shell/element_kernel.hpp"
+#include "shell/element_pattern.hpp"
 #include "shell/material.hpp"
 
 namespace capsflow::shell {
 
 using meshes::Points;
-using SparseMatrix = Eigen::SparseMatrix<double>;  // column-major; dof 3*I + c
 
 enum class BasisKind { Lagrange, Pozrikidis };
 
@@ -52,19 +54,19 @@ public:
 private:
   ElementNodes<double> nodes(const Points& x, int e) const;
   void gather(const std::vector<ElementNodes<double>>& fe, Points& f) const;
-  void build_pattern() const;
 
   meshes::SurfaceMesh reference_;
   ShellOptions opt_;
   meshes::TriangleRule rule_;
   std::vector<std::vector<meshes::P2Values>> bases_;  // one table (Lagrange) or one per element
   std::vector<ElementRef> refs_;
-  std::vector<int> node_off_, node_entries_;           // node -> (element * 6 + local) CSR
+  ElementGather gather_;
 
   mutable std::vector<ElementNodes<double>> fe_;       // scratch
   mutable std::vector<double> ee_;
+  mutable std::unique_ptr<ElementPattern> pattern_;   // built on first tangent()
+  mutable ElementMatrices Ke_;
   mutable SparseMatrix K_;
-  mutable std::vector<int> scatter_;                   // element entry -> position in K_ values
 };
 
 }  // namespace capsflow::shell

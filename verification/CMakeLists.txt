@@ -1,1 +1,14 @@
-# verification
+# verification: analytic and published benchmarks, convergence studies, run-time-vs-error
+# benchmarks. Library used by the capsflow subcommands (inflate, bench ...) and by ctest.
+capsflow_add_module(verification
+  SOURCES plotting.cpp inflation/inflation.cpp
+  HEADERS plotting.hpp
+  DEPS capsflow::shell capsflow::meshes capsflow::common nlohmann_json::nlohmann_json)
+target_compile_definitions(capsflow_verification PRIVATE
+  CAPSFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CAPSFLOW_INSTALL_DATADIR="${CMAKE_INSTALL_FULL_DATADIR}")
+install(DIRECTORY plots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/capsflow/plots)
+
+capsflow_add_tests(verification_inflation LABEL verification TIMEOUT 600
+  SOURCES inflation/test_inflation.cpp
+  DEPS capsflow::verification)

@@ -1,0 +1,96 @@
+// capsflow inflate — inflation of a thin incompressible sphere (paper §4.1, Fig. 1): pressure
+// against the closed form (70)-(71) on a sequence of meshes; error table, CSV, JSON and a plot.
+//
+//   capsflow inflate                                   # the paper's case: MR c1=20 c2=10, h=0.02
+//   capsflow inflate --law neo-hookean --E 3 --mode volume --meshes 128,512 --out out/nh
+//   capsflow inflate --json                            # one JSON object on stdout
+#include <iostream>
+#include <sstream>
+
+#include "apps/command.hpp"
+#include "common/error.hpp"
+#include "verification/inflation/inflation.hpp"
+
+namespace capsflow::app {
+namespace {
+
+struct InflateArgs {
+  std::string law = "mooney-rivlin", mode = "radius", out = "out/inflation", basis = "lagrange";
+  double c1 = 20, c2 = 10, E = -1, c11 = 10, thickness = 0.02, radius = 1.0, gamma_max = 5;
+  std::vector<int> meshes = {128, 512, 2048};
+  int steps = 16, quadrature = 4, layers = 3;
+  bool json = false, no_plot = false, verbose = false;
+};
+
+shell::Material make_material(const InflateArgs& a) {
+  if (a.law == "mooney-rivlin") {
+    if (a.c1 < 0 || a.c2 < 0 || a.c1 + a.c2 <= 0) throw Error("--c1/--c2: need c1, c2 >= 0 and c1 + c2 > 0");
+    return shell::MooneyRivlin{a.c1, a.c2};
+  }
+  if (a.law == "neo-hookean") {
+    if (a.E > 0) return shell::MooneyRivlin::neo_hookean(a.E);
+    if (!(a.c1 > 0)) throw Error("--c1 (or --E) must be positive for neo-hookean");
+    return shell::MooneyRivlin{a.c1, 0.0};
+  }
+  if (a.law == "skalak") {
+    const double E = a.E > 0 ? a.E : 6 * a.c1;  // default: same small-strain shear modulus scale
+    if (!(a.c11 > 0)) throw Error("--c11 must be positive");
+    return shell::Skalak{E, a.c11};
+  }
+  throw Error("--law: expected mooney-rivlin, neo-hookean or skalak, got '" + a.law + "'");
+}
+
+void run(const InflateArgs& a) {
+  verification::InflationOptions o;
+  o.material = make_material(a);
+  if (!(a.thickness > 0)) throw Error("--thickness must be positive");
+  o.thickness = a.thickness;
+  o.radius = a.radius;
+  o.meshes = a.meshes;
+  o.mode = verification::parse_inflation_mode(a.mode);
+  o.gamma_max = a.gamma_max;
+  o.steps = a.steps;
+  o.quadrature_degree = a.quadrature;
+  o.thickness_points = a.layers;
+  o.verbose = a.verbose;
+  if (a.basis == "pozrikidis") o.basis = shell::BasisKind::Pozrikidis;
+  else if (a.basis != "lagrange") throw Error("--basis: expected lagrange or pozrikidis");
+  std::ostream* log = a.json ? nullptr : &std::cout;
+  const auto r = verification::run_inflation(o, log);
+  verification::write_inflation_outputs(r, a.out, !a.no_plot);
+  if (a.json) {
+    std::cout << verification::inflation_json(r) << "\n";
+  } else {
+    verification::print_inflation_table(r, std::cout);
+    std::cout << "results: " << a.out << "/inflation.{csv,json,png}\n";
+  }
+}
+
+const RegisterCommand reg("inflate", "inflation of a sphere against the closed form (paper §4.1)", [](CLI::App& sub) {
+  auto a = std::make_shared<InflateArgs>();
+  sub.add_option("--law", a->law, "mooney-rivlin | neo-hookean | skalak")->capture_default_str();
+  sub.add_option("--c1", a->c1, "Mooney-Rivlin c1")->capture_default_str();
+  sub.add_option("--c2", a->c2, "Mooney-Rivlin c2")->capture_default_str();
+  sub.add_option("--E", a->E, "Young's modulus (neo-hookean: c1 = E/6; skalak)");
+  sub.add_option("--c11", a->c11, "Skalak area-dilation ratio")->capture_default_str();
+  sub.add_option("--thickness", a->thickness, "shell thickness h-bar")->capture_default_str();
+  sub.add_option("--radius", a->radius, "undeformed radius R-bar")->capture_default_str();
+  sub.add_option("--meshes", a->meshes, "element counts (8*4^K octahedral, 20*4^K icosahedral)")
+      ->delimiter(',')
+      ->capture_default_str();
+  sub.add_option("--mode", a->mode, "radius (prescribed) | pressure | volume (Newton)")->capture_default_str();
+  sub.add_option("--gamma-max", a->gamma_max, "largest stretch R/R-bar")->capture_default_str();
+  sub.add_option("--steps", a->steps, "number of stretch values in (1, gamma-max]")->capture_default_str();
+  sub.add_option("--quadrature", a->quadrature, "triangle rule degree (1,2,4,5,6,...)")->capture_default_str();
+  sub.add_option("--layers", a->layers, "through-thickness Simpson points: 3, 5, or 1 (membrane)")
+      ->capture_default_str();
+  sub.add_option("--basis", a->basis, "lagrange | pozrikidis")->capture_default_str();
+  sub.add_option("--out", a->out, "output directory")->capture_default_str();
+  sub.add_flag("--json", a->json, "print one JSON object on stdout");
+  sub.add_flag("--no-plot", a->no_plot, "skip the PNG plot");
+  sub.add_flag("-v,--verbose", a->verbose, "print the Newton iterations");
+  sub.callback([a] { run(*a); });
+});
+
+}  // namespace
+}  // namespace capsflow::app
