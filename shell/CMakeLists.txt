@@ -14,5 +14,5 @@ capsflow_add_module(shell
   DEPS ${CAPSFLOW_SHELL_DEPS})
 
 capsflow_add_tests(shell_unit LABEL unit
-  SOURCES tests/test_material.cpp tests/test_element.cpp
+  SOURCES tests/test_material.cpp tests/test_element.cpp tests/test_static.cpp
   DEPS capsflow::shell)

@@ -120,6 +120,7 @@ NewtonReport StaticSolver::solve(Points& x, StaticLoad& load, const NewtonOption
     Vec dx;
     double dp = 0;
     if (!lin_->llt_analyzed) {
+      lin_->llt.cholmod().print = 0;  // "not positive definite" is handled below, not printed
       lin_->llt.analyzePattern(A);
       lin_->llt_analyzed = true;
     }
