@@ -8,11 +8,11 @@ if(TARGET OpenMP::OpenMP_CXX)
   list(APPEND CAPSFLOW_SHELL_DEPS OpenMP::OpenMP_CXX)
 endif()
 capsflow_add_module(shell
-  SOURCES shell_model.cpp element_pattern.cpp element_gather.cpp enclosed_volume.cpp static_solver.cpp
+  SOURCES shell_model.cpp element_pattern.cpp element_gather.cpp enclosed_volume.cpp static_solver.cpp ib_force.cpp
   HEADERS thickness_rule.hpp kinematics.hpp material.hpp reference_geometry.hpp element_kernel.hpp
-          element_tangent.hpp element_pattern.hpp element_gather.hpp shell_model.hpp enclosed_volume.hpp static_solver.hpp
+          element_tangent.hpp element_pattern.hpp element_gather.hpp shell_model.hpp enclosed_volume.hpp static_solver.hpp ib_force.hpp
   DEPS ${CAPSFLOW_SHELL_DEPS})
 
 capsflow_add_tests(shell_unit LABEL unit
-  SOURCES tests/test_material.cpp tests/test_element.cpp tests/test_static.cpp
+  SOURCES tests/test_material.cpp tests/test_element.cpp tests/test_static.cpp tests/test_ib_force.cpp
   DEPS capsflow::shell)
