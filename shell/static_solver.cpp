@@ -74,12 +74,16 @@ NewtonReport StaticSolver::solve(Points& x, StaticLoad& load, const NewtonOption
   // Evaluates residual, constraint and scales at (x, p).
   auto evaluate = [&](const Points& y, double q, double& rel, double& c) {
     model_.internal_force(y, f);
-    const double V = volume_.gradient(y, g);
+    double V = 0;
+    if (load.control == LoadControl::None) g.setZero(y.rows(), 3);  // open surfaces: no volume
+    else V = volume_.gradient(y, g);
     R = f - q * g;
+    if (load.dead) R -= *load.dead;
     auto r = flat(R);
     for (int i = 0; i < n; ++i)
       if (fixed_[i]) r[i] = 0;
-    const double scale = std::max({f.cwiseAbs().maxCoeff(), std::abs(q) * g.cwiseAbs().maxCoeff(), 1e-300});
+    const double dscale = load.dead ? load.dead->cwiseAbs().maxCoeff() : 0.0;
+    const double scale = std::max({f.cwiseAbs().maxCoeff(), std::abs(q) * g.cwiseAbs().maxCoeff(), dscale, 1e-300});
     rel = r.cwiseAbs().maxCoeff() / scale;
     c = vol ? (V - load.volume) / load.volume : 0.0;
     rep.volume = V;

@@ -2,7 +2,7 @@
 // Static equilibrium of a shell by Newton's method with backtracking line search on the
 // assembled consistent tangent (CHOLMOD Cholesky; UMFPACK LU when the matrix is not positive
 // definite or the system is bordered).
-//   residual  R(x) = f^int(x) - p dV/dx          (follower internal pressure p)
+//   residual  R(x) = f^int(x) - p dV/dx - F      (follower internal pressure p, dead loads F)
 //   tangent   K(x) - p d^2V/dx^2                 (with the load stiffness)
 // Loads: none (prescribed displacements only), given pressure, or given enclosed volume with the
 // pressure as an extra unknown (passes limit points of the pressure). Fixed dofs keep the value
@@ -23,6 +23,7 @@ struct StaticLoad {
   LoadControl control = LoadControl::None;
   double pressure = 0;  // Pressure: the load; Volume: initial guess, returns the solution
   double volume = 0;    // Volume: the target enclosed volume
+  const Points* dead = nullptr;  // optional dead nodal forces F (residual gets -F)
 };
 
 struct NewtonOptions {
