@@ -3,6 +3,8 @@
 //
 //   capsflow bench shell                          # 5120-element icosahedral sphere, 1 and 2 threads
 //   capsflow bench shell --elements 2048 --repeats 20 --threads 1 --json
+//   capsflow bench shell --quadrature-study         # how the triangle rule was chosen
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -26,12 +28,61 @@ namespace capsflow::app {
 namespace {
 
 struct Args {
-  int elements = 5120, repeats = 10, quadrature = 4, layers = 3;
+  int elements = 5120, repeats = 10, quadrature = 2, layers = 3;
   std::vector<int> threads = {1, 2};
-  bool json = false;
+  bool json = false, quadrature_study = false;
 };
 
+// Energy of a fixed smooth deformation of the unit sphere on octahedral meshes, for several
+// triangle rules, against a degree-8 rule on a 32768-element mesh: how much the rule matters
+// next to the geometric discretisation error, and what it costs.
+meshes::Points smooth_deformation(const meshes::Points& X) {
+  meshes::Points x = X;
+  for (int i = 0; i < X.rows(); ++i) {
+    const double a = X(i, 0), b = X(i, 1), c = X(i, 2);
+    x(i, 0) = 1.3 * a + 0.2 * b * c;
+    x(i, 1) = 0.8 * b + 0.1 * a * a;
+    x(i, 2) = c + 0.15 * std::sin(2 * a);
+  }
+  return x;
+}
+
+void quadrature_study(const Args& a) {
+  auto model = [](const meshes::SurfaceMesh& m, int degree) {
+    shell::ShellOptions o;
+    o.quadrature_degree = degree;
+    o.material = shell::MooneyRivlin::neo_hookean(6.0);
+    return shell::ShellModel(m, o);
+  };
+  const meshes::SurfaceMesh fine = meshes::make_sphere(meshes::SphereBase::Octahedron, 6);
+  const double Eref = model(fine, 8).energy(smooth_deformation(fine.x));
+  const std::vector<int> degrees = {1, 2, 4, 5, 6};
+  nlohmann::json out;
+  if (!a.json) {
+    std::cout << "relative energy error of a smooth deformation (reference: degree 8 on " << fine.num_elements()
+              << " elements) and force time [ms], per triangle rule degree\n  elements";
+    for (int d : degrees) std::cout << "      deg " << d << " (pts " << meshes::triangle_rule(d).points.size() << ")";
+    std::cout << "\n";
+  }
+  for (int K = 2; K <= 5; ++K) {
+    const meshes::SurfaceMesh mesh = meshes::make_sphere(meshes::SphereBase::Octahedron, K);
+    const meshes::Points x = smooth_deformation(mesh.x);
+    if (!a.json) std::cout << "  " << std::setw(8) << mesh.num_elements();
+    for (int d : degrees) {
+      const shell::ShellModel m = model(mesh, d);
+      meshes::Points f;
+      const double err = std::abs(m.energy(x) - Eref) / Eref;
+      const double t = median_seconds(a.repeats, [&] { m.internal_force(x, f); });
+      out["rows"].push_back({{"elements", mesh.num_elements()}, {"degree", d}, {"rel_error", err}, {"force_ms", 1e3 * t}});
+      if (!a.json) std::cout << "   " << std::scientific << std::setprecision(2) << err << " " << std::fixed << std::setw(6) << 1e3 * t;
+    }
+    if (!a.json) std::cout << std::defaultfloat << "\n";
+  }
+  if (a.json) std::cout << out.dump(2) << "\n";
+}
+
 void run(const Args& a) {
+  if (a.quadrature_study) return quadrature_study(a);
   const meshes::SurfaceMesh mesh = meshes::make_sphere_with_elements(a.elements);
   shell::ShellOptions so;
   so.material = shell::MooneyRivlin::neo_hookean(1.0 / (0.1 * 0.02));
@@ -95,6 +146,7 @@ const RegisterCommand reg("bench shell", "time force, tangent and CHOLMOD solve 
   sub.add_option("--quadrature", a->quadrature, "triangle rule degree")->capture_default_str();
   sub.add_option("--layers", a->layers, "through-thickness points (1, 3, 5)")->capture_default_str();
   sub.add_flag("--json", a->json, "print one JSON object");
+  sub.add_flag("--quadrature-study", a->quadrature_study, "energy error and cost per triangle rule degree");
   sub.callback([a] { run(*a); });
 });
 

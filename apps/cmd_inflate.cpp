@@ -18,7 +18,7 @@ struct InflateArgs {
   std::string law = "mooney-rivlin", mode = "radius", out = "out/inflation", basis = "lagrange";
   double c1 = 20, c2 = 10, E = -1, c11 = 10, thickness = 0.02, radius = 1.0, gamma_max = 5;
   std::vector<int> meshes = {128, 512, 2048};
-  int steps = 16, quadrature = 4, layers = 3;
+  int steps = 16, quadrature = 2, layers = 3;
   bool json = false, no_plot = false, verbose = false;
 };
 

@@ -25,7 +25,7 @@ struct InflationOptions {
   InflationMode mode = InflationMode::Radius;
   double gamma_max = 5.0;
   int steps = 16;               // gamma = 1 + k (gamma_max - 1) / steps, k = 1..steps
-  int quadrature_degree = 4;
+  int quadrature_degree = 2;
   int thickness_points = 3;
   shell::BasisKind basis = shell::BasisKind::Lagrange;
   bool verbose = false;         // Newton report per iteration
