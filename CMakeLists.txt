@@ -51,3 +51,11 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/capsflowConfigVersi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/capsflowConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/capsflowConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/capsflow)
+
+# ---- the installed package works for a project that links the shell library alone ------------
+if(CAPSFLOW_BUILD_TESTS)
+  add_test(NAME install_consumer
+           COMMAND bash ${PROJECT_SOURCE_DIR}/cmake/test_install.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/install-test)
+  set_tests_properties(install_consumer PROPERTIES LABELS unit TIMEOUT 300)
+endif()

@@ -16,7 +16,7 @@ namespace {
 
 struct InflateArgs {
   std::string law = "mooney-rivlin", mode = "radius", out = "out/inflation", basis = "lagrange";
-  double c1 = 20, c2 = 10, E = -1, c11 = 10, thickness = 0.02, radius = 1.0, gamma_max = 5;
+  double c1 = 20, c2 = 10, E = -1, c11 = 10, thickness = 0.02, radius = 1.0, gamma_max = 5, rtol = 1e-10;
   std::vector<int> meshes = {128, 512, 2048};
   int steps = 16, quadrature = 2, layers = 3;
   bool json = false, no_plot = false, verbose = false;
@@ -53,6 +53,7 @@ void run(const InflateArgs& a) {
   o.quadrature_degree = a.quadrature;
   o.thickness_points = a.layers;
   o.verbose = a.verbose;
+  o.newton_rtol = a.rtol;
   if (a.basis == "pozrikidis") o.basis = shell::BasisKind::Pozrikidis;
   else if (a.basis != "lagrange") throw Error("--basis: expected lagrange or pozrikidis");
   std::ostream* log = a.json ? nullptr : &std::cout;
@@ -84,6 +85,7 @@ const RegisterCommand reg("inflate", "inflation of a sphere against the closed f
   sub.add_option("--quadrature", a->quadrature, "triangle rule degree (1,2,4,5,6,...)")->capture_default_str();
   sub.add_option("--layers", a->layers, "through-thickness Simpson points: 3, 5, or 1 (membrane)")
       ->capture_default_str();
+  sub.add_option("--rtol", a->rtol, "Newton tolerance (relative residual)")->capture_default_str();
   sub.add_option("--basis", a->basis, "lagrange | pozrikidis")->capture_default_str();
   sub.add_option("--out", a->out, "output directory")->capture_default_str();
   sub.add_flag("--json", a->json, "print one JSON object on stdout");

@@ -22,6 +22,16 @@ struct StaticSolver::Linear {
   Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> llt;
   bool llt_analyzed = false;
   Eigen::UmfPackLU<SparseMatrix> lu;
+  bool lu_analyzed = false;
+  // LU of A with the symbolic analysis reused (the pattern never changes)
+  bool factorize_lu(const SparseMatrix& A) {
+    if (!lu_analyzed) {
+      lu.analyzePattern(A);
+      lu_analyzed = true;
+    }
+    lu.factorize(A);
+    return lu.info() == Eigen::Success;
+  }
 };
 
 std::vector<int> rigid_body_dofs(const Points& x) {
@@ -136,15 +146,19 @@ NewtonReport StaticSolver::solve(Points& x, StaticLoad& load, const NewtonOption
       const Vec y1 = lin_->llt.solve(rhs), y2 = lin_->llt.solve(gf);
       dp = (-c * load.volume - gf.dot(y1)) / gf.dot(y2);
       dx = y1 + dp * y2;
-    } else if (!vol) {
-      lin_->lu.compute(A);
-      if (lin_->lu.info() != Eigen::Success) {
-        rep.iterations = it;
-        rep.message = "singular tangent (a limit point under pressure control? use volume control)";
-        break;
+    } else if (lin_->factorize_lu(A)) {  // indefinite (past a limit point): LU, then as above
+      if (!vol) {
+        dx = lin_->lu.solve(rhs);
+      } else {
+        const Vec y1 = lin_->lu.solve(rhs), y2 = lin_->lu.solve(gf);
+        dp = (-c * load.volume - gf.dot(y1)) / gf.dot(y2);
+        dx = y1 + dp * y2;
       }
-      dx = lin_->lu.solve(rhs);
-    } else {  // bordered [A -g; -g^T 0] by LU
+    } else if (!vol) {
+      rep.iterations = it;
+      rep.message = "singular tangent (a limit point under pressure control? use volume control)";
+      break;
+    } else {  // A singular (exactly at a limit point): LU of the bordered [A -g; -g^T 0]
       std::vector<Eigen::Triplet<double>> t;
       t.reserve(A.nonZeros() + 2 * n + 1);
       for (int col = 0; col < n; ++col)
@@ -156,15 +170,15 @@ NewtonReport StaticSolver::solve(Points& x, StaticLoad& load, const NewtonOption
       Vec b(n + 1);
       b.head(n) = rhs;
       b[n] = c * load.volume;
-      lin_->lu.compute(B);
-      if (lin_->lu.info() != Eigen::Success) {
+      Eigen::UmfPackLU<SparseMatrix> blu(B);
+      if (blu.info() != Eigen::Success) {
         rep.iterations = it;
         rep.message = "singular bordered system under volume control";
         break;
       }
-      const Vec s = lin_->lu.solve(b);
-      dx = s.head(n);
-      dp = s[n];
+      const Vec sol = blu.solve(b);
+      dx = sol.head(n);
+      dp = sol[n];
     }
     // backtracking line search on the scaled residual norm
     double alpha = 1.0;

@@ -110,6 +110,7 @@ InflationMeshResult run_mesh(const InflationOptions& o, int elements, std::ostre
         load.pressure = p_prev;
       }
       shell::NewtonOptions no;
+      no.rtol = o.newton_rtol;
       std::ostringstream nlog;
       no.log = &nlog;
       const shell::NewtonReport rep = solver->solve(x, load, no);
