@@ -1,1 +1,42 @@
-# coupling: see DESIGN.md; populated by its issue.
+# coupling: the immersed boundary between shell and fluid — discrete delta, spreading/interpolation,
+# indicator function, capsule diagnostics (and the time integrators). Sees both shell and fluid.
+set(COUPLING_SOURCES
+  spreading.cpp
+  indicator.cpp
+  diagnostics.cpp
+  shell_structure.cpp
+  stokes_flow.cpp
+  ib_system.cpp
+  gmres.cpp
+  integrators.cpp
+  scene.cpp
+  capsule_run.cpp
+)
+set(COUPLING_HEADERS
+  ib_kernel.hpp
+  spreading.hpp
+  indicator.hpp
+  diagnostics.hpp
+  interface.hpp
+  shell_structure.hpp
+  stokes_flow.hpp
+  ib_system.hpp
+  gmres.hpp
+  integrators.hpp
+  scene.hpp
+  capsule_run.hpp
+)
+set(COUPLING_DEPS capsflow::fluid capsflow::shell capsflow::meshes capsflow::common Eigen3::Eigen capsflow_suitesparse
+  tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+if(TARGET OpenMP::OpenMP_CXX)
+  list(APPEND COUPLING_DEPS OpenMP::OpenMP_CXX)
+endif()
+capsflow_add_module(coupling SOURCES ${COUPLING_SOURCES} HEADERS ${COUPLING_HEADERS} DEPS ${COUPLING_DEPS})
+
+set(COUPLING_UNIT_TESTS
+  tests/test_spreading.cpp
+  tests/test_diagnostics.cpp
+  tests/test_gmres.cpp
+  tests/test_scene.cpp
+)
+capsflow_add_tests(coupling_unit LABEL unit SOURCES ${COUPLING_UNIT_TESTS} DEPS capsflow::coupling)

@@ -1,0 +1,73 @@
+// capsflow shear — a capsule in simple shear flow (paper §4.2) from a scene file: the shell
+// immersed in the fluid by the immersed boundary method, implicit time stepping. Writes DIR/:
+// scene.toml, timeseries.csv, snapshots + capsule.pvd, checkpoint.bin, summary.json, plots.
+//
+//   capsflow shear apps/scenes/sphere_nh_G0.1.toml --out out/shear
+//   capsflow shear apps/scenes/sphere_nh_G0.1.toml --out out/shear --resume   # continue after Ctrl-C
+//   capsflow shear --print-default-scene > my.toml
+#include <csignal>
+#include <iostream>
+#include <memory>
+
+#include "apps/command.hpp"
+#include "common/error.hpp"
+#include "coupling/capsule_run.hpp"
+#include "verification/plotting.hpp"
+
+namespace capsflow::app {
+namespace {
+
+struct Args {
+  std::string scene, out = "out/shear";
+  bool resume = false, no_plot = false, quiet = false, print_default = false, json = false;
+  double stop_at = -1;
+};
+
+extern "C" void on_sigint(int) { coupling::request_stop(); }
+
+void run(const Args& a) {
+  if (a.print_default) {
+    std::cout << coupling::scene_to_toml(coupling::Scene{});
+    return;
+  }
+  if (a.scene.empty()) throw Error("capsflow shear: give a scene file (or --print-default-scene)");
+  const coupling::Scene scene = coupling::load_scene(a.scene);
+  coupling::RunOptions o;
+  o.out = a.out;
+  o.resume = a.resume;
+  o.progress = !a.quiet;
+  o.stop_at = a.stop_at;
+  std::signal(SIGINT, on_sigint);
+  if (!a.quiet)
+    std::cerr << "capsflow shear: " << scene.source << " -> " << a.out << " (" << scene.shape << ", " << scene.law
+              << ", G = " << scene.G << ", grid " << scene.n << "^3, " << scene.integrator << ", dt = " << scene.dt
+              << ", t_end = " << scene.t_end << ")\n";
+  const nlohmann::json s = coupling::run_capsule(scene, o);
+  std::signal(SIGINT, SIG_DFL);
+  if (!a.no_plot) verification::run_plot("plot_shear.py", "'" + a.out + "'");
+  if (a.json) {
+    std::cout << s.dump(2) << "\n";
+  } else {
+    std::cout << "steady D_xz = " << s["steady"]["D_xz"] << ", theta/pi = " << double(s["steady"]["theta"]) / M_PI
+              << ", max |dV/V| = " << s["max_abs_volume_change"] << "\n"
+              << "cost: " << s["cost"]["wall_seconds"] << " s, " << s["steps"] << " steps, "
+              << s["cost"]["fluid_solves_per_step"] << " fluid solves/step\n"
+              << "results: " << a.out << "/{timeseries.csv,summary.json,capsule.pvd,shear.png}\n";
+  }
+}
+
+const RegisterCommand reg("shear", "a capsule in simple shear flow from a scene file (paper §4.2)", [](CLI::App& sub) {
+  auto a = std::make_shared<Args>();
+  sub.add_option("scene", a->scene, "scene file (TOML), see apps/scenes/");
+  sub.add_option("--out", a->out, "run directory")->capture_default_str();
+  sub.add_flag("--resume", a->resume, "continue from DIR/checkpoint.bin");
+  sub.add_option("--stop-at", a->stop_at, "stop at this time with a checkpoint (then --resume)");
+  sub.add_flag("--no-plot", a->no_plot, "skip the PNG plots");
+  sub.add_flag("-q,--quiet", a->quiet, "no progress line");
+  sub.add_flag("--json", a->json, "print the summary as JSON");
+  sub.add_flag("--print-default-scene", a->print_default, "print the default scene (all keys) and exit");
+  sub.callback([a] { run(*a); });
+});
+
+}  // namespace
+}  // namespace capsflow::app

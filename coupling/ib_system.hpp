@@ -1,0 +1,45 @@
+#pragma once
+// The immersed-boundary map from marker positions to marker velocities (Stokes: instantaneous):
+//   U(X) = J(X) u[ f = S(X) F(X) ]      spreading (49), flow solve, interpolation (57)
+// plus its linear response to given forces (mobility) used by the preconditioner.
+#include <memory>
+
+#include "coupling/interface.hpp"
+#include "coupling/spreading.hpp"
+#include "fluid/poisson.hpp"
+
+namespace capsflow::coupling {
+
+class IBSystem {
+public:
+  IBSystem(Structure& body, FlowSolver& flow);
+  Structure& body() { return body_; }
+  // Viscosity ratio lambda (3): when != 1, every velocity evaluation first updates the indicator
+  // function (58)-(59) and the viscosity mu = 1 + (lambda - 1) Psi at the current positions
+  // (step 2 of §3.3, inside the implicit iteration).
+  void set_viscosity_ratio(double lambda);
+  double last_indicator_volume() const { return psi_volume_; }
+  FlowSolver& flow() { return flow_; }
+
+  // Velocity of the markers at X under their own elastic forces F(X), over a step dt.
+  void marker_velocity(const Points& X, double dt, Points& U);
+  // Velocity at X due to given forces F at X (no background flow): U = J S F (via the flow solve).
+  void mobility_apply(const Points& X, const Points& F, Points& U);
+  // Measured self-mobility m0 = U_I . e / |F| for unit forces on a few markers (mean of them).
+  double self_mobility(const Points& X, int samples = 3);
+  long fluid_solves() const { return flow_.solves(); }
+  const fluid::MacField& last_velocity_field() const { return u_; }
+
+private:
+  void update_viscosity(const Points& X);
+  Structure& body_;
+  double lambda_ = 1.0, psi_volume_ = 0;
+  std::unique_ptr<fluid::PoissonFFT> poisson_;
+  fluid::Field psi_, mu_;
+  FlowSolver& flow_;
+  Stencil stencil_;
+  fluid::MacField f_, u_;
+  Points F_;
+};
+
+}  // namespace capsflow::coupling

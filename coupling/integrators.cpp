@@ -1,0 +1,206 @@
+#include "coupling/integrators.hpp"
+
+#include <cmath>
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/UmfPackSupport>
+
+#include "common/error.hpp"
+
+namespace capsflow::coupling {
+
+namespace {
+using Vec = Eigen::VectorXd;
+Eigen::Map<Vec> flat(Points& p) { return {p.data(), p.size()}; }
+double inf_norm(const Points& p) { return p.size() ? p.cwiseAbs().maxCoeff() : 0.0; }
+}  // namespace
+
+IntegratorKind parse_integrator(const std::string& s) {
+  if (s == "euler") return IntegratorKind::Euler;
+  if (s == "rk2") return IntegratorKind::RK2;
+  if (s == "jfnk") return IntegratorKind::JFNK;
+  if (s == "preconditioned") return IntegratorKind::Preconditioned;
+  throw Error("integrator: expected euler, rk2, jfnk or preconditioned, got '" + s + "'");
+}
+
+std::string to_string(IntegratorKind k) {
+  switch (k) {
+    case IntegratorKind::Euler: return "euler";
+    case IntegratorKind::RK2: return "rk2";
+    case IntegratorKind::JFNK: return "jfnk";
+    default: return "preconditioned";
+  }
+}
+
+struct Integrator::Precond {
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt;
+  Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
+  bool analysed = false, use_lu = false, ready = false;
+  Eigen::SparseMatrix<double> P;
+};
+
+Integrator::Integrator(IBSystem& sys, const IntegratorOptions& opt) : sys_(sys), opt_(opt), pc_(std::make_unique<Precond>()) {
+  pc_->llt.cholmod().print = 0;
+}
+Integrator::~Integrator() = default;
+
+StepReport Integrator::step(Points& x, const Points& x_prev, double dt) {
+  if (!(dt > 0) || !std::isfinite(dt)) throw Error("time step must be positive, got " + std::to_string(dt));
+  if (opt_.kind == IntegratorKind::Euler || opt_.kind == IntegratorKind::RK2) return explicit_step(x, dt);
+  return implicit_step(x, x_prev, dt);
+}
+
+StepReport Integrator::explicit_step(Points& x, double dt) {
+  StepReport rep;
+  const long s0 = sys_.fluid_solves();
+  Points U;
+  sys_.marker_velocity(x, dt, U);
+  if (opt_.kind == IntegratorKind::RK2) {
+    const Points xh = x + 0.5 * dt * U;
+    sys_.marker_velocity(xh, dt, U);
+  }
+  if (!U.allFinite()) {
+    rep.converged = false;
+    rep.message = "marker velocities are not finite: the explicit update went unstable (reduce dt)";
+    return rep;
+  }
+  x += dt * U;
+  rep.fluid_solves = sys_.fluid_solves() - s0;
+  return rep;
+}
+
+void Integrator::refactorise(const Points& xmid, double dt) {
+  if (m0_ == 0) m0_ = sys_.self_mobility(xmid);
+  const Eigen::SparseMatrix<double>* K = sys_.body().stiffness(xmid);
+  if (!K) throw Error("the preconditioned integrator needs the structure's stiffness");
+  Eigen::SparseMatrix<double>& P = pc_->P;
+  P = (0.5 * dt * m0_) * (*K);
+  for (int i = 0; i < P.rows(); ++i) P.coeffRef(i, i) += 1.0;  // pattern has the diagonal
+  if (!pc_->analysed) {
+    pc_->llt.analyzePattern(P);
+    pc_->analysed = true;
+  }
+  pc_->llt.factorize(P);
+  pc_->use_lu = pc_->llt.info() != Eigen::Success;  // indefinite K (compression): LU
+  if (pc_->use_lu) {
+    pc_->lu.compute(P);
+    if (pc_->lu.info() != Eigen::Success) throw Error("preconditioner factorisation failed");
+  }
+  pc_->ready = true;
+  steps_since_refresh_ = 0;
+  last_dt_ = dt;
+  x_factor_ = xmid;
+}
+
+Integrator::State Integrator::state() const {
+  State s;
+  s.m0 = m0_;
+  s.last_dt = last_dt_;
+  s.steps_since_refresh = steps_since_refresh_;
+  s.last_krylov_per_newton = last_krylov_per_newton_;
+  s.base_krylov_per_newton = base_krylov_per_newton_;
+  s.has_factor = pc_->ready;
+  s.x_factor = x_factor_;
+  return s;
+}
+
+void Integrator::restore(const State& s) {
+  m0_ = s.m0;
+  last_krylov_per_newton_ = s.last_krylov_per_newton;
+  base_krylov_per_newton_ = s.base_krylov_per_newton;
+  pc_->ready = false;
+  if (s.has_factor && opt_.kind == IntegratorKind::Preconditioned) refactorise(s.x_factor, s.last_dt);
+  steps_since_refresh_ = s.steps_since_refresh;
+  last_dt_ = s.last_dt;
+}
+
+StepReport Integrator::implicit_step(Points& x, const Points& x_prev, double dt) {
+  StepReport rep;
+  const long s0 = sys_.fluid_solves();
+  const Points xn = x;
+  Points xk = 2.0 * xn - x_prev;  // Step 1: initial guess
+  Points U, g, xt, gt;
+  auto residual = [&](const Points& y, Points& out) {  // (69)
+    sys_.marker_velocity(0.5 * (xn + y), dt, U);
+    out = y - xn - dt * U;
+  };
+  const bool pre = opt_.kind == IntegratorKind::Preconditioned;
+  if (pre) {
+    const bool degraded = base_krylov_per_newton_ > 0 && last_krylov_per_newton_ > 3 * base_krylov_per_newton_ + 2;
+    if (!pc_->ready || dt != last_dt_ || steps_since_refresh_ >= opt_.refresh_every || degraded) {
+      refactorise(0.5 * (xn + xk), dt);
+      rep.refactorised = true;
+    }
+    ++steps_since_refresh_;
+  }
+  residual(xk, g);
+  const int n = static_cast<int>(g.size());
+  for (;;) {
+    rep.residual = inf_norm(g);
+    if (!std::isfinite(rep.residual)) {
+      rep.converged = false;
+      rep.message = "non-finite residual: the implicit update diverged";
+      break;
+    }
+    if (rep.residual <= opt_.newton_tol) break;
+    if (rep.newton == opt_.max_newton) {
+      rep.converged = false;
+      rep.message = "Newton did not converge in " + std::to_string(rep.newton) + " iterations (|g| = " +
+                    std::to_string(rep.residual) + ")";
+      break;
+    }
+    // J v = (g(x + eps v) - g(x)) / eps, Jacobian-free
+    const double xnorm = inf_norm(xk);
+    LinearMap J = [&](const Vec& v, Vec& out) {
+      const double vn = v.lpNorm<Eigen::Infinity>();
+      out.resize(n);
+      if (vn == 0) {
+        out.setZero();
+        return;
+      }
+      const double eps = std::sqrt(1e-16) * (1.0 + xnorm) / vn;
+      xt = xk;
+      flat(xt) += eps * v;
+      residual(xt, gt);
+      out = (flat(gt) - flat(g)) / eps;
+    };
+    LinearMap M;
+    if (pre) {
+      M = [&](const Vec& r, Vec& z) { z = pc_->use_lu ? Vec(pc_->lu.solve(r)) : Vec(pc_->llt.solve(r)); };
+    }
+    GmresOptions go;
+    go.rtol = opt_.krylov_rtol;
+    go.restart = opt_.gmres_restart;
+    go.max_iterations = opt_.max_krylov;
+    Vec dx;
+    const GmresReport gr = gmres(J, M, -flat(g), dx, go);
+    rep.krylov += gr.iterations;
+    ++rep.newton;
+    // step with simple backtracking on ||g||
+    double lambda = 1.0;
+    const double r0 = rep.residual;
+    for (int bt = 0;; ++bt) {
+      xt = xk;
+      flat(xt) += lambda * dx;
+      residual(xt, gt);
+      if (inf_norm(gt) < r0 || bt == 4) break;
+      lambda *= 0.5;
+    }
+    xk = xt;
+    g = gt;
+  }
+  rep.fluid_solves = sys_.fluid_solves() - s0;
+  if (rep.converged) {
+    x = xk;
+    if (pre && rep.newton > 0) {
+      last_krylov_per_newton_ = rep.krylov / rep.newton;
+      if (rep.refactorised) base_krylov_per_newton_ = last_krylov_per_newton_;
+    }
+  } else {
+    x = xn;
+    if (pre) pc_->ready = false;  // refactorise on the retry
+  }
+  return rep;
+}
+
+}  // namespace capsflow::coupling

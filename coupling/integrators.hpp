@@ -1,0 +1,80 @@
+#pragma once
+// Time integrators of the marker positions (§3.3).
+//  Euler          x^{n+1} = x^n + dt U(x^n)                                  (explicit, 1 solve)
+//  RK2            explicit midpoint: x* = x^n + dt/2 U(x^n), x^{n+1} = x^n + dt U(x*)   (2 solves)
+//  JFNK           the paper's implicit midpoint update (67)-(69): g(x) = x - x^n - dt U((x^n + x)/2) = 0
+//                 by Newton with GMRES on finite-difference Jacobian products, x^(0) = 2x^n - x^{n-1}
+//  Preconditioned the same update, GMRES right-preconditioned by P = I + (dt/2) m0 K(x_mid), with K
+//                 the shell's consistent tangent and m0 the measured self-mobility of a marker (a local
+//                 approximation of the fluid's mobility); P factorised by CHOLMOD (UMFPACK if not SPD)
+//                 and reused over steps while it works; inexact Newton (Krylov tolerance eta).
+// Each evaluation of U is one fluid solve; the reports count them.
+#include <memory>
+#include <string>
+
+#include "coupling/gmres.hpp"
+#include "coupling/ib_system.hpp"
+
+namespace capsflow::coupling {
+
+enum class IntegratorKind { Euler, RK2, JFNK, Preconditioned };
+IntegratorKind parse_integrator(const std::string& s);  // euler | rk2 | jfnk | preconditioned
+std::string to_string(IntegratorKind k);
+
+struct IntegratorOptions {
+  IntegratorKind kind = IntegratorKind::Preconditioned;
+  double newton_tol = 1e-7;   // ||g||_inf (a length, in units of a) at convergence
+  int max_newton = 15;
+  double krylov_rtol = 1e-2;  // inexact Newton forcing term (JFNK and preconditioned)
+  int gmres_restart = 30;
+  int max_krylov = 300;       // per Newton iteration
+  int refresh_every = 20;     // preconditioner refactorisation interval in steps (and when it degrades)
+};
+
+struct StepReport {
+  bool converged = true;
+  int newton = 0, krylov = 0;
+  long fluid_solves = 0;
+  double residual = 0;        // final ||g||_inf
+  bool refactorised = false;
+  std::string message;
+};
+
+class Integrator {
+public:
+  Integrator(IBSystem& sys, const IntegratorOptions& opt);
+  ~Integrator();
+  // Advances x from x^n to x^{n+1} (x_prev = x^{n-1}, or x^n at the first step). On failure the
+  // report says so and x is left at x^n.
+  StepReport step(Points& x, const Points& x_prev, double dt);
+  const IntegratorOptions& options() const { return opt_; }
+  double self_mobility() const { return m0_; }
+
+  // Everything a checkpoint needs for a bit-for-bit resume (the factorisation is rebuilt from
+  // x_factor, the positions it was made at).
+  struct State {
+    double m0 = 0, last_dt = 0;
+    int steps_since_refresh = 0, last_krylov_per_newton = 0, base_krylov_per_newton = 0;
+    bool has_factor = false;
+    Points x_factor;
+  };
+  State state() const;
+  void restore(const State& s);
+
+private:
+  StepReport explicit_step(Points& x, double dt);
+  StepReport implicit_step(Points& x, const Points& x_prev, double dt);
+  void refactorise(const Points& xmid, double dt);
+
+  struct Precond;
+  IBSystem& sys_;
+  IntegratorOptions opt_;
+  std::unique_ptr<Precond> pc_;
+  double m0_ = 0;
+  int steps_since_refresh_ = 0;
+  double last_dt_ = 0;
+  int last_krylov_per_newton_ = 0, base_krylov_per_newton_ = 0;
+  Points x_factor_;
+};
+
+}  // namespace capsflow::coupling

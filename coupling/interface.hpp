@@ -1,0 +1,41 @@
+#pragma once
+// The narrow interface between the immersed body and the flow (DESIGN.md, coupling/).
+// Neither side includes the other: shell/ knows nothing of fluid/, fluid/ nothing of shell/.
+#include <Eigen/Sparse>
+
+#include "fluid/field.hpp"
+#include "fluid/grid.hpp"
+#include "meshes/surface_mesh.hpp"
+
+namespace capsflow::coupling {
+
+using meshes::Points;
+
+// What the flow side may know of an immersed body.
+class Structure {
+public:
+  virtual ~Structure() = default;
+  virtual int num_markers() const = 0;
+  // Lagrangian force F_I at each marker (a force, not a density) for marker positions X.
+  virtual void force(const Points& X, Points& F) = 0;
+  // Optional: the stiffness K = -dF/dX (3N x 3N, dof 3I+c) at X, for preconditioning.
+  virtual const Eigen::SparseMatrix<double>* stiffness(const Points& /*X*/) { return nullptr; }
+  // Surface for the indicator function and diagnostics (connectivity of the markers).
+  virtual const meshes::SurfaceMesh& surface() const = 0;
+};
+
+// What the structure side may know of the flow: the MAC velocity due to a MAC force field.
+class FlowSolver {
+public:
+  virtual ~FlowSolver() = default;
+  virtual const fluid::Grid& grid() const = 0;
+  // Velocity u (including the imposed shear when `background`) for the force density f, over a
+  // step dt from the last committed state (dt is ignored by steady solvers).
+  virtual void solve(const fluid::MacField& f, double dt, fluid::MacField& u, bool background = true) = 0;
+  virtual void commit() {}            // accept the last solve as the new state (unsteady solvers)
+  // Cell-centred viscosity field for the next solves (nullptr: uniform). False if unsupported.
+  virtual bool set_viscosity(const fluid::Field* /*mu*/) { return false; }
+  virtual long solves() const = 0;    // number of solves so far (cost accounting)
+};
+
+}  // namespace capsflow::coupling

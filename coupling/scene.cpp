@@ -1,0 +1,161 @@
+#include "coupling/scene.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "common/error.hpp"
+
+namespace capsflow::coupling {
+
+namespace {
+
+using Setter = std::function<void(Scene&, const toml::node&, const std::string& where)>;
+
+template <class T>
+T get(const toml::node& n, const std::string& where) {
+  if constexpr (std::is_same_v<T, std::string>) {
+    if (auto v = n.value<std::string>()) return *v;
+    throw Error(where + ": expected a string");
+  } else if constexpr (std::is_same_v<T, int>) {
+    if (n.is_integer()) return static_cast<int>(*n.value<int64_t>());
+    throw Error(where + ": expected an integer");
+  } else {
+    if (auto v = n.value<double>()) return *v;
+    throw Error(where + ": expected a number");
+  }
+}
+
+template <class T>
+Setter field(T Scene::*member) {
+  return [member](Scene& s, const toml::node& n, const std::string& where) { s.*member = get<T>(n, where); };
+}
+
+const std::map<std::string, std::map<std::string, Setter>>& keys() {
+  static const std::map<std::string, std::map<std::string, Setter>> k = {
+      {"capsule",
+       {{"shape", field(&Scene::shape)},
+        {"ratio", field(&Scene::ratio)},
+        {"base", field(&Scene::base)},
+        {"refine", field(&Scene::refine)},
+        {"mesh_file", field(&Scene::mesh_file)},
+        {"theta0", field(&Scene::theta0)}}},
+      {"shell",
+       {{"law", field(&Scene::law)},
+        {"G", field(&Scene::G)},
+        {"thickness", field(&Scene::thickness)},
+        {"c11", field(&Scene::c11)},
+        {"c2_ratio", field(&Scene::c2_ratio)},
+        {"layers", field(&Scene::layers)},
+        {"force", field(&Scene::force)}}},
+      {"flow",
+       {{"lambda", field(&Scene::lambda)}, {"Re", field(&Scene::Re)}, {"n", field(&Scene::n)}, {"box", field(&Scene::box)}}},
+      {"time",
+       {{"integrator", field(&Scene::integrator)},
+        {"dt", field(&Scene::dt)},
+        {"t_end", field(&Scene::t_end)},
+        {"output_every", field(&Scene::output_every)},
+        {"vtk_every", field(&Scene::vtk_every)},
+        {"checkpoint_every", field(&Scene::checkpoint_every)},
+        {"newton_tol", field(&Scene::newton_tol)},
+        {"krylov_rtol", field(&Scene::krylov_rtol)},
+        {"refresh_every", field(&Scene::refresh_every)},
+        {"dt_min_factor", field(&Scene::dt_min_factor)}}},
+  };
+  return k;
+}
+
+std::string at(const std::string& src, const toml::node& n) {
+  return src + ":" + std::to_string(n.source().begin.line);
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& text, const std::string& source) {
+  toml::table tbl;
+  try {
+    tbl = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw Error(source, static_cast<int>(e.source().begin.line), std::string("TOML syntax: ") + std::string(e.description()));
+  }
+  Scene s;
+  s.source = source;
+  for (const auto& [section, node] : tbl) {
+    const std::string sec(section.str());
+    auto it = keys().find(sec);
+    if (it == keys().end()) throw Error(at(source, node) + ": unknown section [" + sec + "] (expected capsule, shell, flow, time)");
+    const toml::table* t = node.as_table();
+    if (!t) throw Error(at(source, node) + ": '" + sec + "' must be a table [" + sec + "]");
+    for (const auto& [key, value] : *t) {
+      const std::string k(key.str());
+      auto kt = it->second.find(k);
+      const std::string where = at(source, value) + ": " + sec + "." + k;
+      if (kt == it->second.end()) throw Error(where + ": unknown key");
+      kt->second(s, value, where);
+    }
+  }
+  validate(s);
+  return s;
+}
+
+Scene load_scene(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(path, 0, "cannot open scene file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scene(ss.str(), path);
+}
+
+void validate(const Scene& s) {
+  auto bad = [&](const std::string& key, const std::string& why) { throw Error(s.source + ": " + key + ": " + why); };
+  if (s.shape != "sphere" && s.shape != "spheroid" && s.shape != "biconcave")
+    bad("capsule.shape", "expected sphere, spheroid or biconcave, got '" + s.shape + "'");
+  if (!(s.ratio > 0 && s.ratio <= 1)) bad("capsule.ratio", "must be in (0, 1]");
+  if (s.base != "octa" && s.base != "icosa") bad("capsule.base", "expected octa or icosa");
+  if (s.refine < 0 || s.refine > 6) bad("capsule.refine", "must be between 0 and 6");
+  if (s.law != "neo-hookean" && s.law != "skalak" && s.law != "mooney-rivlin")
+    bad("shell.law", "expected neo-hookean, skalak or mooney-rivlin, got '" + s.law + "'");
+  if (!(s.G > 0)) bad("shell.G", "must be positive");
+  if (!(s.thickness > 0 && s.thickness < 0.5)) bad("shell.thickness", "must be in (0, 0.5)");
+  if (!(s.c11 > 0)) bad("shell.c11", "must be positive");
+  if (!(s.c2_ratio >= 0)) bad("shell.c2_ratio", "must be >= 0");
+  if (s.layers != 1 && s.layers != 3 && s.layers != 5) bad("shell.layers", "must be 1, 3 or 5");
+  if (s.force != "nodal" && s.force != "paper") bad("shell.force", "expected nodal or paper");
+  if (!(s.lambda > 0)) bad("flow.lambda", "must be positive");
+  if (!(s.Re >= 0)) bad("flow.Re", "must be >= 0");
+  if (s.n < 8 || s.n > 512) bad("flow.n", "must be between 8 and 512");
+  if (!(s.box > 2.5)) bad("flow.box", "must exceed 2.5 (the capsule must clear the walls)");
+  if (s.integrator != "euler" && s.integrator != "rk2" && s.integrator != "jfnk" && s.integrator != "preconditioned")
+    bad("time.integrator", "expected euler, rk2, jfnk or preconditioned");
+  if (!(s.dt > 0)) bad("time.dt", "must be positive");
+  if (!(s.t_end > 0)) bad("time.t_end", "must be positive");
+  if (!(s.output_every > 0)) bad("time.output_every", "must be positive");
+  if (!(s.vtk_every >= 0)) bad("time.vtk_every", "must be >= 0");
+  if (s.checkpoint_every < 1) bad("time.checkpoint_every", "must be >= 1");
+  if (!(s.newton_tol > 0)) bad("time.newton_tol", "must be positive");
+  if (!(s.krylov_rtol > 0 && s.krylov_rtol < 1)) bad("time.krylov_rtol", "must be in (0, 1)");
+  if (s.refresh_every < 1) bad("time.refresh_every", "must be >= 1");
+  if (!(s.dt_min_factor > 0 && s.dt_min_factor <= 1)) bad("time.dt_min_factor", "must be in (0, 1]");
+  if (s.Re > 0) bad("flow.Re", "finite Reynolds number coupling is not implemented yet (use Re = 0: Stokes)");
+}
+
+std::string scene_to_toml(const Scene& s) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "# scene as run (source: " << s.source << ")\n[capsule]\nshape = \"" << s.shape << "\"\nratio = " << s.ratio
+    << "\nbase = \"" << s.base << "\"\nrefine = " << s.refine << "\nmesh_file = \"" << s.mesh_file
+    << "\"\ntheta0 = " << s.theta0 << "\n\n[shell]\nlaw = \"" << s.law << "\"\nG = " << s.G << "\nthickness = " << s.thickness
+    << "\nc11 = " << s.c11 << "\nc2_ratio = " << s.c2_ratio << "\nlayers = " << s.layers << "\nforce = \"" << s.force
+    << "\"\n\n[flow]\nlambda = " << s.lambda << "\nRe = " << s.Re << "\nn = " << s.n << "\nbox = " << s.box
+    << "\n\n[time]\nintegrator = \"" << s.integrator << "\"\ndt = " << s.dt << "\nt_end = " << s.t_end
+    << "\noutput_every = " << s.output_every << "\nvtk_every = " << s.vtk_every << "\ncheckpoint_every = " << s.checkpoint_every
+    << "\nnewton_tol = " << s.newton_tol << "\nkrylov_rtol = " << s.krylov_rtol << "\nrefresh_every = " << s.refresh_every
+    << "\ndt_min_factor = " << s.dt_min_factor << "\n";
+  return o.str();
+}
+
+}  // namespace capsflow::coupling

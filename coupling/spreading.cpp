@@ -1,0 +1,169 @@
+#include "coupling/spreading.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "common/error.hpp"
+#include "coupling/ib_kernel.hpp"
+#include "fluid/threads.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace capsflow::coupling {
+namespace {
+
+int wrap(int i, int n) {
+  const int r = i % n;
+  return r < 0 ? r + n : r;
+}
+
+}  // namespace
+
+void check_wall_clearance(const fluid::Grid& g, const Points& X, const char* what) {
+  const double limit = 0.5 * g.lz - kernel_half_width * g.hz;
+  for (Eigen::Index I = 0; I < X.rows(); ++I) {
+    const double x = X(I, 0), y = X(I, 1), z = X(I, 2);
+    if (std::isfinite(x) && std::isfinite(y) && std::isfinite(z) && std::fabs(z) <= limit) continue;
+    std::ostringstream m;
+    m.precision(6);
+    m << "immersed boundary: " << what << ' ' << I << " at (" << x << ", " << y << ", " << z << ") ";
+    if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(z)))
+      m << "has a non-finite position (the run has blown up)";
+    else
+      m << "is within the delta kernel's reach (1.5 hz = " << kernel_half_width * g.hz << ") of the wall z = "
+        << (z > 0 ? "+" : "-") << 0.5 * g.lz << ": |z| = " << std::fabs(z) << " > Lz/2 - 1.5 hz = " << limit
+        << " (the capsule has come too close to the wall: enlarge Lz or refine the grid)";
+    throw Error(m.str());
+  }
+}
+
+void Stencil::build(const fluid::Grid& g, const Points& X, const char* what) {
+  check_wall_clearance(g, X, what);
+  g_ = g;
+  n_ = static_cast<int>(X.rows());
+  e_.resize(3 * std::size_t(n_));
+  plane_load_.assign(g.nz + 1, 0);
+  for (int I = 0; I < n_; ++I)
+    for (int c = 0; c < 3; ++c) {
+      // Grid coordinate of the point relative to component c's node (0,0,0) (grid.hpp layout).
+      const double sx = X(I, 0) / g.hx - (c == 0 ? 0.0 : 0.5);
+      const double sy = X(I, 1) / g.hy - (c == 1 ? 0.0 : 0.5);
+      const double sz = (X(I, 2) - g.z0()) / g.hz - (c == 2 ? 0.0 : 0.5);
+      const Weights1D kx = kernel_weights(sx), ky = kernel_weights(sy), kz = kernel_weights(sz);
+      Entry& e = e_[3 * std::size_t(I) + c];
+      for (int a = 0; a < 3; ++a) {
+        e.ix[a] = static_cast<std::uint32_t>(wrap(kx.n0 + a, g.nx));
+        e.iy[a] = static_cast<std::uint32_t>(wrap(ky.n0 + a, g.ny));
+      }
+      e.wx = kx.w;
+      e.wy = ky.w;
+      e.wz = kz.w;
+      e.k0 = kz.n0;
+      // The clearance check keeps u, v stencils in 0..nz-1 and w stencils in 0..nz with zero
+      // weight on the wall planes; make that explicit (w = 0 there is not an unknown).
+      const int kmax = c == 2 ? g.nz : g.nz - 1;
+      if (e.k0 < 0 || e.k0 + 2 > kmax)
+        throw Error("immersed boundary: internal error, stencil of point " + std::to_string(I) + " leaves the grid");
+      if (c == 2)
+        for (int a = 0; a < 3; ++a)
+          if (e.k0 + a == 0 || e.k0 + a == g.nz) e.wz[a] = 0.0;
+      for (int a = 0; a < 3; ++a) ++plane_load_[e.k0 + a];
+    }
+}
+
+void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate) {  // eq. (49)
+  const fluid::Grid& g = s.grid();
+  if (F.rows() != s.size()) throw Error("spread: " + std::to_string(F.rows()) + " forces for " + std::to_string(s.size()) + " points");
+  if (f.u.size() != g.size(fluid::Comp::U) || f.v.size() != g.size(fluid::Comp::V) ||
+      f.w.size() != g.size(fluid::Comp::W)) {
+    if (accumulate) throw Error("spread: accumulate into a field of the wrong size");
+    f = fluid::MacField(g);
+  } else if (!accumulate) {
+    f.fill(0.0);
+  }
+  const double inv_h3 = 1.0 / (g.hx * g.hy * g.hz);
+  const std::size_t nx = g.nx, ny = g.ny;
+
+  // Slabs of planes with about equal numbers of stencil rows (bounds fixed before the parallel
+  // region; any split gives the same sums, point order at every grid value).
+  int T = 1;
+#ifdef _OPENMP
+  T = std::max(1, std::min(fluid::threads(), g.nz + 1));
+#endif
+  std::vector<int> bound(T + 1, g.nz + 1);
+  bound[0] = 0;
+  {
+    long total = 0;
+    for (int x : s.plane_load()) total += x;
+    long acc = 0;
+    int t = 1;
+    for (int k = 0; k <= g.nz && t < T; ++k) {
+      acc += s.plane_load()[k];
+      while (t < T && acc * T >= total * t) bound[t++] = k + 1;
+    }
+  }
+
+  auto work = [&](int kb, int ke) {
+    for (int I = 0; I < s.size(); ++I)
+      for (int c = 0; c < 3; ++c) {
+        const Stencil::Entry& e = s.entry(I, c);
+        if (e.k0 + 2 < kb || e.k0 >= ke) continue;
+        fluid::Field& fc = f[c];
+        const double Fc = F(I, c) * inv_h3;
+        for (int a = 0; a < 3; ++a) {
+          const int k = e.k0 + a;
+          if (k < kb || k >= ke) continue;
+          const double fz = Fc * e.wz[a];
+          for (int b = 0; b < 3; ++b) {
+            const std::size_t row = nx * (e.iy[b] + ny * std::size_t(k));
+            const double fzy = fz * e.wy[b];
+            for (int d = 0; d < 3; ++d) fc[row + e.ix[d]] += fzy * e.wx[d];
+          }
+        }
+      }
+  };
+  if (T == 1) {
+    work(0, g.nz + 1);
+    return;
+  }
+#ifdef _OPENMP
+#pragma omp parallel num_threads(T)
+  {  // (a team smaller than T still covers every slab)
+    for (int t = omp_get_thread_num(); t < T; t += omp_get_num_threads()) work(bound[t], bound[t + 1]);
+  }
+#endif
+}
+
+void interpolate(const Stencil& s, const fluid::MacField& u, Points& U) {  // eq. (57)
+  const fluid::Grid& g = s.grid();
+  if (u.u.size() != g.size(fluid::Comp::U) || u.v.size() != g.size(fluid::Comp::V) ||
+      u.w.size() != g.size(fluid::Comp::W))
+    throw Error("interpolate: velocity field does not match the stencil's grid");
+  const int n = s.size();
+  U.resize(n, 3);
+  const std::size_t nx = g.nx, ny = g.ny;
+#pragma omp parallel for num_threads(fluid::threads()) schedule(static)
+  for (int I = 0; I < n; ++I)
+    for (int c = 0; c < 3; ++c) {
+      const Stencil::Entry& e = s.entry(I, c);
+      const fluid::Field& uc = u[c];
+      double sum = 0;
+      for (int a = 0; a < 3; ++a) {
+        const std::size_t k = std::size_t(e.k0 + a);
+        double sz = 0;
+        for (int b = 0; b < 3; ++b) {
+          const std::size_t row = nx * (e.iy[b] + ny * k);
+          double sy = 0;
+          for (int d = 0; d < 3; ++d) sy += e.wx[d] * uc[row + e.ix[d]];
+          sz += e.wy[b] * sy;
+        }
+        sum += e.wz[a] * sz;
+      }
+      U(I, c) = sum;  // the weights are phi's in grid units: D_h h^3 = phi phi phi
+    }
+}
+
+}  // namespace capsflow::coupling

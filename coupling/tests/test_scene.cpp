@@ -1,0 +1,40 @@
+// Scene files: defaults, round trip through scene_to_toml, and errors that name the file, line
+// and key for unknown keys, wrong types and impossible values.
+#include <doctest/doctest.h>
+
+#include "common/error.hpp"
+#include "coupling/scene.hpp"
+
+using namespace capsflow;
+using namespace capsflow::coupling;
+
+TEST_CASE("scene defaults, parsing and round trip") {
+  const Scene d = parse_scene("", "empty.toml");
+  CHECK(d.G == 0.1);
+  CHECK(d.thickness == 0.02);
+  CHECK(d.box == 10.0);
+  const Scene s = parse_scene("[shell]\nG = 0.05\nlaw = \"skalak\"\n[flow]\nn = 48\n[time]\ndt = 0.01\n", "a.toml");
+  CHECK(s.G == 0.05);
+  CHECK(s.law == "skalak");
+  CHECK(s.n == 48);
+  CHECK(s.dt == 0.01);
+  const Scene r = parse_scene(scene_to_toml(s), "round.toml");
+  CHECK(r.G == s.G);
+  CHECK(r.law == s.law);
+  CHECK(r.n == s.n);
+  CHECK(r.dt == s.dt);
+  CHECK(r.newton_tol == s.newton_tol);
+}
+
+TEST_CASE("bad scenes give errors naming file, line and key") {
+  CHECK_THROWS_WITH_AS(parse_scene("[shell]\nG = 0.1\nGee = 3\n", "bad.toml"), doctest::Contains("bad.toml:3: shell.Gee: unknown key"),
+                       Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[fluid]\nn = 3\n", "bad.toml"), doctest::Contains("unknown section [fluid]"), Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[flow]\nn = \"many\"\n", "bad.toml"), doctest::Contains("flow.n: expected an integer"),
+                       Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[shell]\nG = -1\n", "bad.toml"), doctest::Contains("shell.G: must be positive"), Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[time]\nintegrator = \"leapfrog\"\n", "bad.toml"), doctest::Contains("time.integrator"),
+                       Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[shell\nG = 1\n", "bad.toml"), doctest::Contains("bad.toml:1"), Error);
+  CHECK_THROWS_WITH_AS(load_scene("/nonexistent/scene.toml"), doctest::Contains("/nonexistent/scene.toml"), Error);
+}
