@@ -1,4 +1,5 @@
 #include "shell/element_gather.hpp"
+#include "shell/parallel.hpp"
 
 #include <numeric>
 
@@ -19,7 +20,7 @@ ElementGather::ElementGather(const meshes::SurfaceMesh& mesh) {
 void ElementGather::gather(const std::vector<ElementVector>& fe, meshes::Points& f) const {
   const int nn = static_cast<int>(off_.size()) - 1;
   f.resize(nn, 3);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nn >= kParallelMinItems)
   for (int i = 0; i < nn; ++i) {
     Eigen::RowVector3d s = Eigen::RowVector3d::Zero();
     for (int k = off_[i]; k < off_[i + 1]; ++k) s += fe[entries_[k] / 6].row(entries_[k] % 6);

@@ -1,4 +1,5 @@
 #include "shell/enclosed_volume.hpp"
+#include "shell/parallel.hpp"
 
 #include <numeric>
 
@@ -51,7 +52,7 @@ EnclosedVolume::EnclosedVolume(const meshes::SurfaceMesh& mesh)
 
 double EnclosedVolume::volume(const Points& x) const {
   const int ne = static_cast<int>(elems_.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
   for (int e = 0; e < ne; ++e) {
     Nodes<double> X;
     for (int a = 0; a < 6; ++a) X.row(a) = x.row(elems_[e][a]);
@@ -62,7 +63,7 @@ double EnclosedVolume::volume(const Points& x) const {
 
 double EnclosedVolume::gradient(const Points& x, Points& g) const {
   const int ne = static_cast<int>(elems_.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
   for (int e = 0; e < ne; ++e) {
     Nodes<double> X;
     for (int a = 0; a < 6; ++a) X.row(a) = x.row(elems_[e][a]);
@@ -76,7 +77,7 @@ const SparseMatrix& EnclosedVolume::hessian(const Points& x) const {
   using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, 18, 1>>;
   const int ne = static_cast<int>(elems_.size());
   He_.resize(ne);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
   for (int e = 0; e < ne; ++e) {
     Nodes<Dual> X, G;
     for (int a = 0; a < 6; ++a)

@@ -1,4 +1,5 @@
 #include "shell/ib_force.hpp"
+#include "shell/parallel.hpp"
 
 #include <cmath>
 
@@ -21,7 +22,7 @@ void IBForceEvaluator::element_areas(const Points& x, std::vector<double>& S) co
   const auto& elems = model_.reference().elems;
   const int ne = static_cast<int>(elems.size());
   S.resize(ne);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
   for (int e = 0; e < ne; ++e) {
     double s = 0;
     for (std::size_t k = 0; k < rule_.points.size(); ++k) {

@@ -1,4 +1,5 @@
 #include "shell/shell_model.hpp"
+#include "shell/parallel.hpp"
 
 #include <cmath>
 #include <numeric>
@@ -65,7 +66,7 @@ void ShellModel::gather(const std::vector<ElementNodes<double>>& fe, Points& f) 
 double ShellModel::energy(const Points& x) const {
   const int ne = reference_.num_elements();
   with_law(opt_.material, [&](const auto& law) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
     for (int e = 0; e < ne; ++e) ee_[e] = element_energy<double>(nodes(x, e), refs_[e], law);
     return 0;
   });
@@ -75,7 +76,7 @@ double ShellModel::energy(const Points& x) const {
 double ShellModel::internal_force(const Points& x, Points& f) const {
   const int ne = reference_.num_elements();
   with_law(opt_.material, [&](const auto& law) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
     for (int e = 0; e < ne; ++e) ee_[e] = element_force<double>(nodes(x, e), refs_[e], law, fe_[e]);
     return 0;
   });
@@ -138,7 +139,7 @@ const SparseMatrix& ShellModel::tangent(const Points& x, Points* f, double* ener
   Ke_.resize(ne);
   auto& Ke = Ke_;
   with_law(opt_.material, [&](const auto& law) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
     for (int e = 0; e < ne; ++e) element_tangent(nodes(x, e), refs_[e], law, Ke[e], &fe_[e], &ee_[e]);
     return 0;
   });
