@@ -54,6 +54,7 @@ void run(const InflateArgs& a) {
   o.thickness_points = a.layers;
   o.verbose = a.verbose;
   o.newton_rtol = a.rtol;
+  o.failure_dir = a.out;
   if (a.basis == "pozrikidis") o.basis = shell::BasisKind::Pozrikidis;
   else if (a.basis != "lagrange") throw Error("--basis: expected lagrange or pozrikidis");
   std::ostream* log = a.json ? nullptr : &std::cout;
@@ -65,6 +66,8 @@ void run(const InflateArgs& a) {
     verification::print_inflation_table(r, std::cout);
     std::cout << "results: " << a.out << "/inflation.{csv,json,png}\n";
   }
+  for (const auto& m : r.meshes)
+    if (!m.converged) throw Error("inflation on " + std::to_string(m.elements) + " elements failed: " + m.message);
 }
 
 const RegisterCommand reg("inflate", "inflation of a sphere against the closed form (paper §4.1)", [](CLI::App& sub) {

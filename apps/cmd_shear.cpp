@@ -4,6 +4,7 @@
 //
 //   capsflow shear apps/scenes/sphere_nh_G0.1.toml --out out/shear
 //   capsflow shear apps/scenes/sphere_nh_G0.1.toml --out out/shear --resume   # continue after Ctrl-C
+//   capsflow shear apps/scenes/spheroid_0.5.toml --set time.t_end=2 --set flow.n=48
 //   capsflow shear --print-default-scene > my.toml
 #include <csignal>
 #include <iostream>
@@ -19,6 +20,7 @@ namespace {
 
 struct Args {
   std::string scene, out = "out/shear";
+  std::vector<std::string> overrides;
   bool resume = false, no_plot = false, quiet = false, print_default = false, json = false;
   double stop_at = -1;
 };
@@ -31,7 +33,8 @@ void run(const Args& a) {
     return;
   }
   if (a.scene.empty()) throw Error("capsflow shear: give a scene file (or --print-default-scene)");
-  const coupling::Scene scene = coupling::load_scene(a.scene);
+  coupling::Scene scene = coupling::load_scene(a.scene);
+  for (const auto& o : a.overrides) coupling::apply_override(scene, o);
   coupling::RunOptions o;
   o.out = a.out;
   o.resume = a.resume;
@@ -60,6 +63,7 @@ const RegisterCommand reg("shear", "a capsule in simple shear flow from a scene 
   auto a = std::make_shared<Args>();
   sub.add_option("scene", a->scene, "scene file (TOML), see apps/scenes/");
   sub.add_option("--out", a->out, "run directory")->capture_default_str();
+  sub.add_option("--set", a->overrides, "override a scene key: section.key=value (repeatable)");
   sub.add_flag("--resume", a->resume, "continue from DIR/checkpoint.bin");
   sub.add_option("--stop-at", a->stop_at, "stop at this time with a checkpoint (then --resume)");
   sub.add_flag("--no-plot", a->no_plot, "skip the PNG plots");

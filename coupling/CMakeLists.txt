@@ -40,3 +40,6 @@ set(COUPLING_UNIT_TESTS
   tests/test_scene.cpp
 )
 capsflow_add_tests(coupling_unit LABEL unit SOURCES ${COUPLING_UNIT_TESTS} DEPS capsflow::coupling)
+
+capsflow_add_tests(coupling_runs LABEL verification TIMEOUT 600
+  SOURCES tests/test_capsule_run.cpp DEPS capsflow::coupling)

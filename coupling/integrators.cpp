@@ -70,9 +70,19 @@ StepReport Integrator::explicit_step(Points& x, double dt) {
 }
 
 void Integrator::refactorise(const Points& xmid, double dt) {
-  if (m0_ == 0) m0_ = sys_.self_mobility(xmid);
   const Eigen::SparseMatrix<double>* K = sys_.body().stiffness(xmid);
   if (!K) throw Error("the preconditioned integrator needs the structure's stiffness");
+  if (m0_ == 0) {
+    // Mobility seen by the stiffest elastic mode (the one that limits the step): v = the dominant
+    // eigenvector of K by power iteration, m0 = v.Mv / v.v with one fluid solve (M = J A^-1 S).
+    Vec v = Vec::Ones(K->rows());
+    for (int i = 0; i < v.size(); ++i) v[i] = std::sin(0.7 * i + 0.3);
+    for (int it = 0; it < 30; ++it) v = (*K * v).normalized();
+    Points F = Eigen::Map<const Points>(v.data(), v.size() / 3, 3), U;
+    sys_.mobility_apply(xmid, F, U);
+    m0_ = flat(U).dot(v) / v.squaredNorm();
+    if (!(m0_ > 0)) m0_ = sys_.self_mobility(xmid, 1);
+  }
   Eigen::SparseMatrix<double>& P = pc_->P;
   P = (0.5 * dt * m0_) * (*K);
   for (int i = 0; i < P.rows(); ++i) P.coeffRef(i, i) += 1.0;  // pattern has the diagonal

@@ -102,6 +102,25 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   return s;
 }
 
+void apply_override(Scene& s, const std::string& assignment) {
+  const auto eq = assignment.find('='), dot = assignment.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq)
+    throw Error("--set '" + assignment + "': expected section.key=value");
+  const std::string sec = assignment.substr(0, dot), key = assignment.substr(dot + 1, eq - dot - 1);
+  auto it = keys().find(sec);
+  if (it == keys().end()) throw Error("--set '" + assignment + "': unknown section '" + sec + "'");
+  auto kt = it->second.find(key);
+  if (kt == it->second.end()) throw Error("--set '" + assignment + "': unknown key " + sec + "." + key);
+  toml::table t;
+  try {
+    t = toml::parse("v = " + assignment.substr(eq + 1), std::string("--set"));
+  } catch (const toml::parse_error& e) {
+    throw Error("--set '" + assignment + "': bad value (" + std::string(e.description()) + ")");
+  }
+  kt->second(s, *t.get("v"), "--set " + sec + "." + key);
+  validate(s);
+}
+
 Scene load_scene(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw Error(path, 0, "cannot open scene file");

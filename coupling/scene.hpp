@@ -45,6 +45,8 @@ struct Scene {
 Scene load_scene(const std::string& path);
 Scene parse_scene(const std::string& text, const std::string& source);
 std::string scene_to_toml(const Scene& s);
+// Applies "section.key=value" (TOML value syntax, e.g. time.t_end=0.5, shell.law="skalak").
+void apply_override(Scene& s, const std::string& assignment);
 void validate(const Scene& s);  // throws capsflow::Error naming the key
 
 }  // namespace capsflow::coupling

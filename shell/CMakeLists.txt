@@ -16,3 +16,6 @@ capsflow_add_module(shell
 capsflow_add_tests(shell_unit LABEL unit
   SOURCES tests/test_material.cpp tests/test_element.cpp tests/test_static.cpp tests/test_ib_force.cpp
   DEPS capsflow::shell)
+if(TARGET OpenMP::OpenMP_CXX AND TARGET shell_unit)
+  target_link_libraries(shell_unit PRIVATE OpenMP::OpenMP_CXX)
+endif()

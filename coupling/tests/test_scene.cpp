@@ -38,3 +38,16 @@ TEST_CASE("bad scenes give errors naming file, line and key") {
   CHECK_THROWS_WITH_AS(parse_scene("[shell\nG = 1\n", "bad.toml"), doctest::Contains("bad.toml:1"), Error);
   CHECK_THROWS_WITH_AS(load_scene("/nonexistent/scene.toml"), doctest::Contains("/nonexistent/scene.toml"), Error);
 }
+
+TEST_CASE("command-line overrides") {
+  Scene s;
+  apply_override(s, "time.t_end=0.5");
+  apply_override(s, "shell.law=\"skalak\"");
+  apply_override(s, "flow.n=16");
+  CHECK(s.t_end == 0.5);
+  CHECK(s.law == "skalak");
+  CHECK(s.n == 16);
+  CHECK_THROWS_WITH_AS(apply_override(s, "time.tend=1"), doctest::Contains("unknown key time.tend"), Error);
+  CHECK_THROWS_WITH_AS(apply_override(s, "flow.n=4"), doctest::Contains("flow.n"), Error);
+  CHECK_THROWS_AS(apply_override(s, "nonsense"), Error);
+}

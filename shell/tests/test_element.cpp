@@ -179,3 +179,25 @@ TEST_CASE("flat patch under uniform stretch: interior equilibrium and exact edge
     CHECK(edge == doctest::Approx(T1 * l2 * ly).epsilon(1e-12));
   }
 }
+
+#ifdef _OPENMP
+#include <omp.h>
+TEST_CASE("assembly is deterministic: 1 and 2 threads give bitwise equal force and tangent") {
+  ShellOptions o;
+  o.material = MooneyRivlin::neo_hookean(30);
+  const ShellModel model(meshes::make_sphere(meshes::SphereBase::Octahedron, 4), o);  // 2048 elements: parallel
+  const Points x = random_deformation(model.reference().x, 0.1, 9);
+  Points f1, f2;
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const double e1 = model.internal_force(x, f1);
+  const SparseMatrix K1 = model.tangent(x);
+  omp_set_num_threads(2);
+  const double e2 = model.internal_force(x, f2);
+  const SparseMatrix K2 = model.tangent(x);
+  omp_set_num_threads(saved);
+  CHECK(e1 == e2);
+  CHECK((f1 - f2).cwiseAbs().maxCoeff() == 0.0);
+  CHECK((K1 - K2).norm() == 0.0);
+}
+#endif

@@ -14,6 +14,7 @@
 #include "common/error.hpp"
 #include "common/timer.hpp"
 #include "meshes/sphere.hpp"
+#include "meshes/vtk.hpp"
 #include "shell/enclosed_volume.hpp"
 #include "shell/static_solver.hpp"
 #include "shell/thickness_rule.hpp"
@@ -119,6 +120,13 @@ InflationMeshResult run_mesh(const InflationOptions& o, int elements, std::ostre
       if (!rep.converged) {
         res.converged = false;
         res.message = "gamma = " + std::to_string(gamma) + ": " + rep.message;
+        if (!o.failure_dir.empty()) {
+          meshes::SurfaceMesh last = mesh;
+          last.x = x;
+          const std::string path = o.failure_dir + "/failed_" + std::to_string(elements) + ".vtu";
+          meshes::write_vtu(path, last);
+          res.message += "; last state written to " + path;
+        }
         if (log) *log << nlog.str() << "  " << res.message << "\n";
         break;
       }
@@ -214,8 +222,9 @@ std::string inflation_json(const InflationResult& r) {
   j["gamma_max"] = r.options.gamma_max;
   j["quadrature_degree"] = r.options.quadrature_degree;
   j["thickness_points"] = r.options.thickness_points;
-  j["observed_order"] = r.observed_order;
-  j["observed_order_discretisation"] = r.observed_order_disc;
+  // where the discretisation error dominates: the error against the layered model's exact response
+  j["observed_order"] = r.observed_order_disc;
+  j["observed_order_vs_eq71"] = r.observed_order;  // flattens at the model floor (see model_floor)
   for (const auto& m : r.meshes) {
     nlohmann::json jm{{"elements", m.elements},
                       {"nodes", m.nodes},

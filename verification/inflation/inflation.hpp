@@ -29,6 +29,7 @@ struct InflationOptions {
   int thickness_points = 3;
   shell::BasisKind basis = shell::BasisKind::Lagrange;
   bool verbose = false;         // Newton report per iteration
+  std::string failure_dir;      // where the last state of a failed Newton solve is written (VTK)
   double newton_rtol = 1e-10;   // Newton tolerance (|R|_inf relative to the largest nodal force)
 };
 
