@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""Validation of the spherical neo-Hookean capsule (lambda = 1, Stokes): steady D and theta vs G
+against Ramanujan & Pozrikidis 1998, Doddi & Bagchi 2008 and D = 25G/4 (paper Fig. 4), and the
+grid refinement at G = 0.2 (Fig. 2). Usage: plot_sphere_validation.py RESULTS_DIR
+(reads RESULTS_DIR/g*_n*/summary.json and timeseries.csv; writes sphere_validation.{csv,json,png})."""
+import csv
+import glob
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REF = os.path.join(HERE, "..", "reference", "sphere_nh_lambda1.csv")
+
+
+def load_ref():
+    with open(REF) as f:
+        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
+    head, out = rows[0], {}
+    for r in rows[1:]:
+        out[float(r[0])] = {head[i]: float(v) for i, v in enumerate(r) if i > 0 and v != ""}
+    return out
+
+
+def main(d):
+    ref = load_ref()
+    runs = []
+    for sj in sorted(glob.glob(os.path.join(d, "g*_n*", "summary.json"))):
+        with open(sj) as f:
+            s = json.load(f)
+        s["dir"] = os.path.dirname(sj)
+        runs.append(s)
+    table = []
+    for s in runs:
+        r = ref.get(s["G"], {})
+        D = s["steady"]["D_xz"]
+        lo = min([v for k, v in r.items() if k in ("D_RP1998", "D_DB2008")], default=float("nan"))
+        hi = max([v for k, v in r.items() if k in ("D_RP1998", "D_DB2008")], default=float("nan"))
+        dist = 0.0 if lo <= D <= hi else min(abs(D - lo), abs(D - hi))
+        table.append({"G": s["G"], "grid": s["grid"], "nodes": s["nodes"], "D": D, "theta_over_pi": s["steady"]["theta"] / math.pi,
+                      "D_RP1998": r.get("D_RP1998"), "D_DB2008": r.get("D_DB2008"), "D_linear": 25 * s["G"] / 4,
+                      "distance_to_published_band": dist, "within_0.01": dist <= 0.01,
+                      "max_abs_volume_change": s["max_abs_volume_change"], "wall_seconds": s["cost"]["wall_seconds"],
+                      "fluid_solves_per_step": s["cost"]["fluid_solves_per_step"]})
+    with open(os.path.join(d, "sphere_validation.json"), "w") as f:
+        json.dump(table, f, indent=2)
+    with open(os.path.join(d, "sphere_validation.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(table[0].keys()) if table else ["G"])
+        w.writeheader()
+        w.writerows(table)
+    print(f'{"G":>7} {"grid":>5} {"nodes":>6} {"D":>7} {"R&P":>6} {"D&B":>6} {"dist":>6} {"theta/pi":>8} {"|dV/V|":>8} {"s":>7}')
+    for t in table:
+        print(f'{t["G"]:7.4f} {t["grid"]:5d} {t["nodes"]:6d} {t["D"]:7.4f} {t["D_RP1998"] or float("nan"):6.3f} '
+              f'{t["D_DB2008"] or float("nan"):6.3f} {t["distance_to_published_band"]:6.3f} {t["theta_over_pi"]:8.4f} '
+              f'{t["max_abs_volume_change"]:8.2e} {t["wall_seconds"]:7.1f}')
+    fig, ax = plt.subplots(2, 2, figsize=(11, 8))
+    Gs = sorted(ref)
+    ax[0, 0].plot(Gs, [ref[g].get("D_RP1998", float("nan")) for g in Gs], "rs--", label="Ramanujan & Pozrikidis 1998")
+    ax[0, 0].plot(Gs, [ref[g].get("D_DB2008", float("nan")) for g in Gs], "g^-.", label="Doddi & Bagchi 2008")
+    ax[0, 0].plot(Gs, [25 * g / 4 for g in Gs], "k:", label="25G/4")
+    grids = sorted({t["grid"] for t in table})
+    for n in grids:
+        pts = sorted([t for t in table if t["grid"] == n], key=lambda t: t["G"])
+        ax[0, 0].plot([t["G"] for t in pts], [t["D"] for t in pts], "o-", mfc="none", label=f"capsflow {n}$^3$")
+        ax[0, 1].plot([t["G"] for t in pts], [t["theta_over_pi"] for t in pts], "o-", mfc="none", label=f"capsflow {n}$^3$")
+    ax[0, 0].set_ylim(0, 0.7)
+    ax[0, 0].set_xlabel("G (= Ca of Pozrikidis)")
+    ax[0, 0].set_ylabel("steady $D_{xz}$")
+    ax[0, 1].axhline(0.25, color="k", ls=":", label=r"$\pi/4$")
+    ax[0, 1].set_xlabel("G")
+    ax[0, 1].set_ylabel(r"steady $\theta/\pi$")
+    for s in sorted([s for s in runs if abs(s["G"] - 0.2) < 1e-12], key=lambda s: s["grid"]):
+        with open(os.path.join(s["dir"], "timeseries.csv")) as f:
+            rows = list(csv.DictReader(f))
+        t = [float(r["t"]) for r in rows]
+        ax[1, 0].plot(t, [float(r["D_xz"]) for r in rows], label=f'{s["grid"]}$^3$, {s["nodes"]} nodes')
+        ax[1, 1].plot(t, [float(r["theta"]) / math.pi for r in rows], label=f'{s["grid"]}$^3$, {s["nodes"]} nodes')
+    for k, (name, st) in {"D_RP1998": ("R&P", "r--"), "D_DB2008": ("D&B", "g-.")}.items():
+        if k in ref.get(0.2, {}):
+            ax[1, 0].axhline(ref[0.2][k], color=st[0], ls=st[1:], label=name)
+    ax[1, 0].set_title("grid refinement, G = 0.2")
+    ax[1, 0].set_xlabel(r"$\dot\gamma t$")
+    ax[1, 0].set_ylabel("$D_{xz}$")
+    ax[1, 1].set_title("grid refinement, G = 0.2")
+    ax[1, 1].set_xlabel(r"$\dot\gamma t$")
+    ax[1, 1].set_ylabel(r"$\theta/\pi$")
+    ax[1, 1].set_ylim(0, 0.3)
+    for a in ax.flat:
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=7)
+    fig.tight_layout()
+    out = os.path.join(d, "sphere_validation.png")
+    fig.savefig(out + ".tmp.png", dpi=100)
+    os.replace(out + ".tmp.png", out)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else ".")
