@@ -137,7 +137,7 @@ StepReport Integrator::implicit_step(Points& x, const Points& x_prev, double dt)
   const bool pre = opt_.kind == IntegratorKind::Preconditioned;
   if (pre) {
     const bool degraded = base_krylov_per_newton_ > 0 && last_krylov_per_newton_ > 3 * base_krylov_per_newton_ + 2;
-    if (!pc_->ready || dt != last_dt_ || steps_since_refresh_ >= opt_.refresh_every || degraded) {
+    if (!pc_->ready || std::abs(dt - last_dt_) > 1e-6 * dt || steps_since_refresh_ >= opt_.refresh_every || degraded) {
       refactorise(0.5 * (xn + xk), dt);
       rep.refactorised = true;
     }

@@ -30,7 +30,7 @@ struct Scene {
   int n = 32;                       // cells per direction (cubic box)
   double box = 10.0;                // box side / a
   // [time]
-  std::string integrator = "preconditioned";  // euler | rk2 | jfnk | preconditioned
+  std::string integrator = "jfnk";  // euler | rk2 | jfnk | preconditioned (jfnk: measured fastest, docs/capsules.md)
   double dt = 0.02;
   double t_end = 10.0;
   double output_every = 0.25;       // diagnostics interval (time units)

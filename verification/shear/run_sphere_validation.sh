@@ -26,7 +26,7 @@ lambda = 1.0
 n = $3
 box = 10.0
 [time]
-integrator = "preconditioned"
+integrator = "jfnk"
 dt = $5
 t_end = $6
 output_every = 0.1
