@@ -50,3 +50,27 @@ MidSurface<T> mid_surface(const Nodes& X, const meshes::P2Values& B) {
 }
 
 }  // namespace capsflow::shell
+
+namespace capsflow::shell {
+
+// The same kinematics from the 15 surface quantities q = (a_1, a_2, a_{1,1}, a_{1,2}, a_{2,2})
+// (each a 3-vector), for differentiating with respect to q rather than to the nodes.
+template <class T, class Q>
+MidSurface<T> mid_surface_from_q(const Q& q) {
+  MidSurface<T> s;
+  s.x.setZero();  // not needed by the stress kernel
+  for (int k = 0; k < 2; ++k) s.a[k] = q.template segment<3>(3 * k);
+  for (int k = 0; k < 3; ++k) s.a_ab[k] = q.template segment<3>(6 + 3 * k);
+  s.v = s.a[0].cross(s.a[1]);
+  s.j = s.v.norm();
+  s.a3 = s.v / s.j;
+  s.v_b[0] = s.a_ab[0].cross(s.a[1]) + s.a[0].cross(s.a_ab[1]);
+  s.v_b[1] = s.a_ab[1].cross(s.a[1]) + s.a[0].cross(s.a_ab[2]);
+  for (int b = 0; b < 2; ++b) s.a3_b[b] = (s.v_b[b] - s.a3 * s.a3.dot(s.v_b[b])) / s.j;  // eq. (20)
+  s.m11 = s.a[0].dot(s.a[0]);
+  s.m12 = s.a[0].dot(s.a[1]);
+  s.m22 = s.a[1].dot(s.a[1]);
+  return s;
+}
+
+}  // namespace capsflow::shell

@@ -140,7 +140,7 @@ const SparseMatrix& ShellModel::tangent(const Points& x, Points* f, double* ener
   auto& Ke = Ke_;
   with_law(opt_.material, [&](const auto& law) {
 #pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
-    for (int e = 0; e < ne; ++e) element_tangent(nodes(x, e), refs_[e], law, Ke[e], &fe_[e], &ee_[e]);
+    for (int e = 0; e < ne; ++e) element_tangent_q(nodes(x, e), refs_[e], law, Ke[e], &fe_[e], &ee_[e]);
     return 0;
   });
   pattern_->assemble(Ke, K_);

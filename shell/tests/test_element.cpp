@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "shell/element_tangent.hpp"
 #include "shell/shell_model.hpp"
 #include "shell/tests/test_support.hpp"
 
@@ -201,3 +202,36 @@ TEST_CASE("assembly is deterministic: 1 and 2 threads give bitwise equal force a
   CHECK((K1 - K2).norm() == 0.0);
 }
 #endif
+
+TEST_CASE("the q-space tangent equals the node-space AD tangent") {
+  for (const Case& c : kCases) {
+    CAPTURE(c.name);
+    const meshes::SurfaceMesh mesh = meshes::make_sphere(meshes::SphereBase::Octahedron, 1);
+    ShellOptions o;
+    o.thickness = 0.05;
+    o.material = c.law;
+    o.thickness_points = c.layers;
+    const auto basis = [&] {
+      std::vector<meshes::P2Values> v;
+      for (const auto& q : meshes::triangle_rule(o.quadrature_degree).points) v.push_back(meshes::P2Basis().eval(q.xi1, q.xi2));
+      return v;
+    }();
+    const Points x = random_deformation(mesh.x, 0.15, 21);
+    const auto thick = c.layers == 1 ? std::vector<ThicknessPoint>{{0.0, o.thickness}} : simpson_rule(o.thickness, c.layers);
+    for (int e = 0; e < mesh.num_elements(); e += 5) {
+      const ElementRef ref = make_element_ref(mesh.element_nodes(e), basis, meshes::triangle_rule(o.quadrature_degree), thick);
+      ElementNodes<double> X;
+      for (int a = 0; a < 6; ++a) X.row(a) = x.row(mesh.elems[e][a]);
+      ElementMatrix K1, K2;
+      ElementNodes<double> F1, F2;
+      double E1 = 0, E2 = 0;
+      std::visit([&](const auto& law) {
+        element_tangent(X, ref, law, K1, &F1, &E1);
+        element_tangent_q(X, ref, law, K2, &F2, &E2);
+      }, c.law);
+      CHECK((K1 - K2).cwiseAbs().maxCoeff() < 1e-11 * K1.cwiseAbs().maxCoeff());
+      CHECK((F1 - F2).cwiseAbs().maxCoeff() < 1e-12 * F1.cwiseAbs().maxCoeff());
+      CHECK(E1 == doctest::Approx(E2).epsilon(1e-13));
+    }
+  }
+}
