@@ -23,6 +23,20 @@ struct MidSurface {
   T m11, m12, m22;    // metric a_{alpha beta}
 };
 
+// Normal, its derivatives and the metric from a_alpha and a_{alpha,beta}.
+template <class T>
+void complete_mid_surface(MidSurface<T>& s) {
+  s.v = s.a[0].cross(s.a[1]);
+  s.j = s.v.norm();
+  s.a3 = s.v / s.j;
+  s.v_b[0] = s.a_ab[0].cross(s.a[1]) + s.a[0].cross(s.a_ab[1]);
+  s.v_b[1] = s.a_ab[1].cross(s.a[1]) + s.a[0].cross(s.a_ab[2]);
+  for (int b = 0; b < 2; ++b) s.a3_b[b] = (s.v_b[b] - s.a3 * s.a3.dot(s.v_b[b])) / s.j;  // eq. (20)
+  s.m11 = s.a[0].dot(s.a[0]);
+  s.m12 = s.a[0].dot(s.a[1]);
+  s.m22 = s.a[1].dot(s.a[1]);
+}
+
 // X: the element's 6 nodal positions (rows), B: basis values at the point.
 template <class T, class Nodes>
 MidSurface<T> mid_surface(const Nodes& X, const meshes::P2Values& B) {
@@ -37,15 +51,7 @@ MidSurface<T> mid_surface(const Nodes& X, const meshes::P2Values& B) {
     s.a[1] += B.dN[1][I] * XI;
     for (int k = 0; k < 3; ++k) s.a_ab[k] += B.d2N[k][I] * XI;
   }
-  s.v = s.a[0].cross(s.a[1]);
-  s.j = s.v.norm();
-  s.a3 = s.v / s.j;
-  s.v_b[0] = s.a_ab[0].cross(s.a[1]) + s.a[0].cross(s.a_ab[1]);
-  s.v_b[1] = s.a_ab[1].cross(s.a[1]) + s.a[0].cross(s.a_ab[2]);
-  for (int b = 0; b < 2; ++b) s.a3_b[b] = (s.v_b[b] - s.a3 * s.a3.dot(s.v_b[b])) / s.j;  // eq. (20)
-  s.m11 = s.a[0].dot(s.a[0]);
-  s.m12 = s.a[0].dot(s.a[1]);
-  s.m22 = s.a[1].dot(s.a[1]);
+  complete_mid_surface(s);
   return s;
 }
 
@@ -61,15 +67,7 @@ MidSurface<T> mid_surface_from_q(const Q& q) {
   s.x.setZero();  // not needed by the stress kernel
   for (int k = 0; k < 2; ++k) s.a[k] = q.template segment<3>(3 * k);
   for (int k = 0; k < 3; ++k) s.a_ab[k] = q.template segment<3>(6 + 3 * k);
-  s.v = s.a[0].cross(s.a[1]);
-  s.j = s.v.norm();
-  s.a3 = s.v / s.j;
-  s.v_b[0] = s.a_ab[0].cross(s.a[1]) + s.a[0].cross(s.a_ab[1]);
-  s.v_b[1] = s.a_ab[1].cross(s.a[1]) + s.a[0].cross(s.a_ab[2]);
-  for (int b = 0; b < 2; ++b) s.a3_b[b] = (s.v_b[b] - s.a3 * s.a3.dot(s.v_b[b])) / s.j;  // eq. (20)
-  s.m11 = s.a[0].dot(s.a[0]);
-  s.m12 = s.a[0].dot(s.a[1]);
-  s.m22 = s.a[1].dot(s.a[1]);
+  complete_mid_surface(s);
   return s;
 }
 
