@@ -106,3 +106,17 @@ TEST_CASE("every shipped scene runs (tiny size)") {
     CHECK(std::abs(double(r["max_abs_volume_change"])) < 0.01);
   }
 }
+
+TEST_CASE("reduced validation: the G = 0.1 sphere approaches the published steady deformation") {
+  // 32^3 grid, 642 nodes (the main job's resolution), to t = 5: measured D = 0.394 (t = 10: 0.395),
+  // Ramanujan & Pozrikidis 0.385, Doddi & Bagchi 0.392 (digitised, +-0.005).
+  Scene s = load_scene((fs::path(CAPSFLOW_SOURCE_DIR) / "apps" / "scenes" / "sphere_nh_G0.1.toml").string());
+  apply_override(s, "time.t_end=5");
+  apply_override(s, "time.vtk_every=0");
+  const nlohmann::json r = run_capsule(s, quiet(tmpdir("validation_g01")));
+  const double D = r["final"]["D_xz"], theta = r["final"]["theta"];
+  MESSAGE("D = " << D << ", theta/pi = " << theta / M_PI << ", max |dV/V| = " << r["max_abs_volume_change"]);
+  CHECK(D == doctest::Approx(0.39).epsilon(0.04));     // within +-0.016 of the published band's centre
+  CHECK(theta / M_PI == doctest::Approx(0.135).epsilon(0.1));
+  CHECK(double(r["max_abs_volume_change"]) < 0.005);
+}
