@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libfftw3-dev
           gmsh libgmsh-dev doctest-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
-          libopenblas0-pthread python3 python3-numpy python3-matplotlib python3-meshio python3-vtk9)
+          liblapack-dev libopenblas0-pthread python3 python3-numpy python3-matplotlib python3-meshio python3-vtk9)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,65 @@
+#include "fluid/fft.hpp"
+
+#include <fftw3.h>
+
+#include <cmath>
+#include <mutex>
+
+#include "fluid/fftw_lock.hpp"
+
+namespace capsflow::fluid {
+
+namespace {
+int g_threads = 1;
+}
+
+std::mutex& fftw_planner_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+void fftw_setup_threads() {
+  static std::once_flag once;
+  std::call_once(once, [] { fftw_init_threads(); });
+  fftw_plan_with_nthreads(g_threads);
+}
+
+void set_threads(int n) { g_threads = n < 1 ? 1 : n; }
+
+int threads() { return g_threads; }
+
+PlaneFFT::PlaneFFT(const Grid& g, int planes, bool measure, bool zfast) : nx_(g.nx), ny_(g.ny), nxh_(g.nx / 2 + 1), planes_(planes) {
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  fftw_setup_threads();
+  const std::size_t nr = std::size_t(planes) * nx_ * ny_;
+  double* r = fftw_alloc_real(nr);
+  fftw_complex* c = fftw_alloc_complex(spectral_size());
+  int n[2] = {ny_, nx_};
+  const unsigned flags = measure ? FFTW_MEASURE : FFTW_ESTIMATE;
+  const int cs = zfast ? planes : 1, cd = zfast ? 1 : ny_ * nxh_;  // spectral stride and distance
+  fwd_ = fftw_plan_many_dft_r2c(2, n, planes, r, nullptr, 1, nx_ * ny_, c, nullptr, cs, cd, flags);
+  bwd_ = fftw_plan_many_dft_c2r(2, n, planes, c, nullptr, cs, cd, r, nullptr, 1, nx_ * ny_, flags);
+  fftw_free(r);
+  fftw_free(c);
+}
+
+PlaneFFT::~PlaneFFT() {
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  fftw_destroy_plan(static_cast<fftw_plan>(fwd_));
+  fftw_destroy_plan(static_cast<fftw_plan>(bwd_));
+}
+
+void PlaneFFT::forward(const double* in, cplx* out) const {
+  fftw_execute_dft_r2c(static_cast<fftw_plan>(fwd_), const_cast<double*>(in), reinterpret_cast<fftw_complex*>(out));
+}
+
+void PlaneFFT::backward(cplx* in, double* out) const {
+  fftw_execute_dft_c2r(static_cast<fftw_plan>(bwd_), reinterpret_cast<fftw_complex*>(in), out);
+}
+
+double k2(int m, int n, double h) {
+  const double s = std::sin(M_PI * m / n);
+  return 4 * s * s / (h * h);
+}
+
+}  // namespace capsflow::fluid

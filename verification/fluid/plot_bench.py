@@ -1,0 +1,58 @@
+#!/usr/bin/python3
+"""Plot the fluid benchmark (capsflow bench fluid --out DIR): time per solve/step vs N and
+error vs time. Usage: /usr/bin/python3 plot_bench.py DIR  (reads DIR/bench_fluid.csv, writes
+DIR/bench_fluid.png)."""
+import csv
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+d = sys.argv[1] if len(sys.argv) > 1 else "."
+rows = list(csv.DictReader(open(f"{d}/bench_fluid.csv")))
+for r in rows:
+    for k in r:
+        if k != "scheme":
+            r[k] = float(r[k])
+
+fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 5))
+styles = {1: "-o", 2: "--s"}
+for scheme in sorted({r["scheme"] for r in rows}):
+    for t in sorted({r["threads"] for r in rows}):
+        sel = sorted((r for r in rows if r["scheme"] == scheme and r["threads"] == t), key=lambda r: r["n"])
+        if not sel:
+            continue
+        n = np.array([r["n"] for r in sel])
+        a1.loglog(n, [r["time_ms"] for r in sel], styles.get(int(t), "-x"), label=f"{scheme}, {int(t)} thr")
+        if scheme == "stokes" and t == 1:
+            fl = np.array([r["fft_floor_ms"] for r in sel])
+            a1.loglog(n, fl, ":k", label="FFT floor (7 FFTs), 1 thr")
+            ref = fl[-1] * (n**3 * np.log(n)) / (n[-1] ** 3 * np.log(n[-1]))
+            a1.loglog(n, ref, color="0.7", lw=4, alpha=0.5, label=r"$\propto N^3 \log N$")
+        if t == 1 and scheme in ("stokes", "stokes-varmu"):
+            a2.loglog([r["time_ms"] for r in sel], [r["error"] for r in sel], "-o", label=f"{scheme} (solve)")
+            for r in sel:
+                a2.annotate(f"{int(r['n'])}$^3$", (r["time_ms"], r["error"]), fontsize=8)
+        if t == 1 and scheme == "paper":
+            st = [r for r in sel if r["steady_s"] > 0]
+            if st:
+                a2.loglog([1e3 * r["steady_s"] for r in st], [r["error"] for r in st], "-^",
+                          label="paper scheme (time to steady state)")
+                for r in st:
+                    a2.annotate(f"{int(r['n'])}$^3$", (1e3 * r["steady_s"], r["error"]), fontsize=8)
+a1.set_xlabel("N (N$^3$ cells)")
+a1.set_ylabel("median time per solve / step [ms]")
+a1.set_title("fluid solvers: time vs N")
+a1.grid(True, which="both", alpha=0.3)
+a1.legend(fontsize=7)
+a2.set_xlabel("wall time [ms] (1 thread)")
+a2.set_ylabel("max-norm velocity error (manufactured steady Stokes)")
+a2.set_title("error vs time ($\\lambda$ = 1 stokes; $\\lambda$ = 5 varmu, paper)")
+a2.grid(True, which="both", alpha=0.3)
+a2.legend(fontsize=8)
+fig.tight_layout()
+fig.savefig(f"{d}/bench_fluid.png", dpi=120)
+print(f"wrote {d}/bench_fluid.png")
