@@ -45,6 +45,9 @@ else
   for G in 0.0125 0.025 0.05 0.1 0.2; do run "g${G}_n32" "$G" 32 2 0.02 "$T"; done
   run g0.2_n48 0.2 48 3 0.02 "$T"
   run g0.2_n64 0.2 64 3 0.02 "$T"
+  for G in 0.025 0.05 0.1; do run "g${G}_n64" "$G" 64 3 0.02 6; done
+  run g0.0125_n48 0.0125 48 3 0.02 4
+  run g0.0125_n64 0.0125 64 3 0.02 4
   [ "${WITH_96:-1}" = 1 ] && run g0.2_n96 0.2 96 4 0.02 "$T"
 fi
 /usr/bin/python3 verification/plots/plot_sphere_validation.py "$R" || echo "note: plotting failed"
