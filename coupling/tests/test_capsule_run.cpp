@@ -120,3 +120,14 @@ TEST_CASE("reduced validation: the G = 0.1 sphere approaches the published stead
   CHECK(theta / M_PI == doctest::Approx(0.135).epsilon(0.1));
   CHECK(double(r["max_abs_volume_change"]) < 0.005);
 }
+
+TEST_CASE("viscosity contrast: a more viscous interior deforms more slowly (lambda = 5 vs 1)") {
+  Scene s = tiny("jfnk", 0.1);
+  const nlohmann::json r1 = run_capsule(s, quiet(tmpdir("lambda1")));
+  s.lambda = 5.0;
+  const nlohmann::json r5 = run_capsule(s, quiet(tmpdir("lambda5")));
+  const double d1 = r1["final"]["D_xz"], d5 = r5["final"]["D_xz"];
+  MESSAGE("D at t = 0.1: lambda = 1: " << d1 << ", lambda = 5: " << d5);
+  CHECK(d5 < 0.8 * d1);
+  CHECK(d5 > 0.0);
+}
