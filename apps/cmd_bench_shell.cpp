@@ -10,6 +10,8 @@
 #include <memory>
 
 #include <Eigen/CholmodSupport>
+
+#include "shell/cholmod_options.hpp"
 #include <nlohmann/json.hpp>
 #ifdef _OPENMP
 #include <omp.h>
@@ -117,6 +119,7 @@ void run(const Args& a) {
       for (shell::SparseMatrix::InnerIterator it(K, c); it; ++it)
         if (fixed[it.row()] || fixed[c]) it.valueRef() = it.row() == c ? 1.0 : 0.0;
     Eigen::CholmodSupernodalLLT<shell::SparseMatrix, Eigen::Lower> llt;
+    shell::configure_cholmod(llt.cholmod());
     llt.analyzePattern(K);
     const Eigen::VectorXd b = Eigen::VectorXd::Ones(model.num_dofs());
     Eigen::VectorXd sol;

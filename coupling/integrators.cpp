@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include <Eigen/CholmodSupport>
+
+#include "shell/cholmod_options.hpp"
 #include <Eigen/UmfPackSupport>
 
 #include "common/error.hpp"
@@ -40,7 +42,7 @@ struct Integrator::Precond {
 };
 
 Integrator::Integrator(IBSystem& sys, const IntegratorOptions& opt) : sys_(sys), opt_(opt), pc_(std::make_unique<Precond>()) {
-  pc_->llt.cholmod().print = 0;
+  shell::configure_cholmod(pc_->llt.cholmod());
 }
 Integrator::~Integrator() = default;
 

@@ -9,7 +9,7 @@ if(TARGET OpenMP::OpenMP_CXX)
 endif()
 capsflow_add_module(shell
   SOURCES shell_model.cpp element_pattern.cpp element_gather.cpp enclosed_volume.cpp static_solver.cpp ib_force.cpp
-  HEADERS parallel.hpp thickness_rule.hpp kinematics.hpp material.hpp reference_geometry.hpp element_kernel.hpp
+  HEADERS parallel.hpp cholmod_options.hpp thickness_rule.hpp kinematics.hpp material.hpp reference_geometry.hpp element_kernel.hpp
           element_tangent.hpp element_pattern.hpp element_gather.hpp shell_model.hpp enclosed_volume.hpp static_solver.hpp ib_force.hpp
   DEPS ${CAPSFLOW_SHELL_DEPS})
 

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include <Eigen/CholmodSupport>
+
+#include "shell/cholmod_options.hpp"
 #include <Eigen/UmfPackSupport>
 
 #include "common/error.hpp"
@@ -134,7 +136,7 @@ NewtonReport StaticSolver::solve(Points& x, StaticLoad& load, const NewtonOption
     Vec dx;
     double dp = 0;
     if (!lin_->llt_analyzed) {
-      lin_->llt.cholmod().print = 0;  // "not positive definite" is handled below, not printed
+      configure_cholmod(lin_->llt.cholmod());  // nested dissection; quiet (not-SPD is handled below)
       lin_->llt.analyzePattern(A);
       lin_->llt_analyzed = true;
     }
