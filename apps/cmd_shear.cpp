@@ -13,6 +13,7 @@
 #include "apps/command.hpp"
 #include "common/error.hpp"
 #include "coupling/capsule_run.hpp"
+#include "fluid/threads.hpp"
 #include "verification/plotting.hpp"
 
 namespace capsflow::app {
@@ -23,6 +24,7 @@ struct Args {
   std::vector<std::string> overrides;
   bool resume = false, no_plot = false, quiet = false, print_default = false, json = false;
   double stop_at = -1;
+  int threads = 0;
 };
 
 extern "C" void on_sigint(int) { coupling::request_stop(); }
@@ -40,6 +42,7 @@ void run(const Args& a) {
   o.resume = a.resume;
   o.progress = !a.quiet;
   o.stop_at = a.stop_at;
+  if (a.threads > 0) fluid::set_threads(a.threads);
   std::signal(SIGINT, on_sigint);
   if (!a.quiet)
     std::cerr << "capsflow shear: " << scene.source << " -> " << a.out << " (" << scene.shape << ", " << scene.law
@@ -64,6 +67,7 @@ const RegisterCommand reg("shear", "a capsule in simple shear flow from a scene 
   sub.add_option("scene", a->scene, "scene file (TOML), see apps/scenes/");
   sub.add_option("--out", a->out, "run directory")->capture_default_str();
   sub.add_option("--set", a->overrides, "override a scene key: section.key=value (repeatable)");
+  sub.add_option("--threads", a->threads, "threads of the fluid solver (default 1: measured best on a shared machine)");
   sub.add_flag("--resume", a->resume, "continue from DIR/checkpoint.bin");
   sub.add_option("--stop-at", a->stop_at, "stop at this time with a checkpoint (then --resume)");
   sub.add_flag("--no-plot", a->no_plot, "skip the PNG plots");
