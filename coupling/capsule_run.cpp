@@ -9,6 +9,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "common/timer.hpp"
@@ -232,7 +234,8 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   }
   const double t_stop = opt.stop_at > 0 ? std::min(opt.stop_at, scene.t_end) : scene.t_end;
   const double eps_t = 1e-9 * scene.dt;
-  Timer since_progress;
+  const bool tty = isatty(fileno(stderr));
+  long last_tenth = -1;
   while (st.t < t_stop - eps_t) {
     if (g_stop) {
       checkpoint();
@@ -288,20 +291,24 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
                        std::abs(st.t / vtk_every - std::round(st.t / vtk_every)) < 1e-6 * scene.output_every / vtk_every;
       const CapsuleReport r = output(vtk);
       ++st.next_output;
-      if (opt.progress) {
+      // a refreshed line on a terminal; in a log, one line per tenth of the run
+      const long tenth = std::lround(10.0 * st.t / t_stop);
+      if (opt.progress && (tty || tenth != last_tenth)) {
+        last_tenth = tenth;
         const double el = wall.seconds();
         const double done = (st.t - (opt.resume ? 0 : 0)) / t_stop;
-        std::fprintf(stderr, "\r  t = %7.3f / %g   D = %.4f  theta/pi = %.4f  dV/V = %+.1e  newton %ld krylov %ld  solves/step %.1f  ETA %s   ",
+        std::fprintf(stderr, tty ? "\r  t = %7.3f / %g" : "  t = %7.3f / %g   D = %.4f  theta/pi = %.4f  dV/V = %+.1e  newton %ld krylov %ld  solves/step %.1f  ETA %s   ",
                      st.t, t_stop, r.D_xz, phase.state().theta / M_PI, r.volume_change, step_newton, step_krylov,
                      double(st.fluid_solves) / double(std::max(1L, st.step)),
                      fmt_time(done > 0 ? el / done * (1 - done) : 0).c_str());
+        if (!tty) std::fputc('\n', stderr);
         std::fflush(stderr);
       }
     }
     if (st.step % scene.checkpoint_every == 0) checkpoint();
   }
   checkpoint();
-  if (opt.progress) std::fprintf(stderr, "\n");
+  if (opt.progress && tty) std::fprintf(stderr, "\n");
 
   // ---- summary ----
   const CapsuleReport fin = diag.measure(st.x, true);

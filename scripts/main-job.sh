@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: builds capsflow (installing what is missing) and runs the default capsule case —
 # a neo-Hookean spherical capsule in simple shear, lambda = 1, Stokes flow, G = 0.1, on a 32^3 grid
-# with 642 shell nodes to t = 10 (about a minute on 2 cores). Results in ${OUT:-out/main}:
+# with 642 shell nodes to t = 10 (about 10 s on 2 cores). Results in ${OUT:-out/main}:
 # timeseries.csv, summary.json, snapshots + capsule.pvd (ParaView), shear.png (D and theta vs time
 # with the published values), checkpoint.bin.
 set -euo pipefail
