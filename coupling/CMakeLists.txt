@@ -6,6 +6,7 @@ set(COUPLING_SOURCES
   diagnostics.cpp
   shell_structure.cpp
   stokes_flow.cpp
+  unsteady_flow.cpp
   ib_system.cpp
   gmres.cpp
   integrators.cpp
@@ -20,6 +21,7 @@ set(COUPLING_HEADERS
   interface.hpp
   shell_structure.hpp
   stokes_flow.hpp
+  unsteady_flow.hpp
   ib_system.hpp
   gmres.hpp
   integrators.hpp

@@ -18,6 +18,7 @@
 #include "coupling/integrators.hpp"
 #include "coupling/shell_structure.hpp"
 #include "coupling/stokes_flow.hpp"
+#include "coupling/unsteady_flow.hpp"
 #include "meshes/checks.hpp"
 #include "meshes/gmsh_io.hpp"
 #include "meshes/shapes.hpp"
@@ -95,7 +96,7 @@ void take_points(std::istream& i, Points& p) {
 }
 const char kMagic[9] = "CAPSCKP1";
 
-void write_checkpoint(const std::string& path, const Checkpoint& c) {
+void write_checkpoint(const std::string& path, const Checkpoint& c, const FlowSolver& flow) {
   write_atomic(path, [&](std::ostream& o) {
     o.write(kMagic, 8);
     put(o, c.step); put(o, c.t); put(o, c.dt); put(o, c.dt_prev); put(o, c.good_steps);
@@ -106,10 +107,11 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     put_points(o, c.integ.x_factor);
     put(o, c.fluid_solves); put(o, c.newton); put(o, c.krylov); put(o, c.retries); put(o, c.wall);
     put(o, c.next_output); put(o, c.next_vtk);
+    flow.save_state(o);
   });
 }
 
-Checkpoint read_checkpoint(const std::string& path) {
+Checkpoint read_checkpoint(const std::string& path, FlowSolver* flow = nullptr) {
   std::ifstream i(path, std::ios::binary);
   if (!i) throw Error(path, 0, "cannot open checkpoint (nothing to resume)");
   char magic[8];
@@ -125,6 +127,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   take(i, c.fluid_solves); take(i, c.newton); take(i, c.krylov); take(i, c.retries); take(i, c.wall);
   take(i, c.next_output); take(i, c.next_vtk);
   if (!i) throw Error(path, 0, "truncated checkpoint");
+  if (flow) flow->load_state(i);
   return c;
 }
 
@@ -154,7 +157,10 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   check_wall_clearance(grid, mesh.x, "capsule node");
   ShellStructure body(mesh, shell_options(scene),
                       scene.force == "paper" ? shell::IBForceMethod::Paper : shell::IBForceMethod::Nodal);
-  SteadyStokesFlow flow(grid, 1.0, 1.0);
+  std::unique_ptr<FlowSolver> flow_ptr;
+  if (scene.Re > 0) flow_ptr = std::make_unique<UnsteadyFlow>(grid, scene.Re, 1.0);
+  else flow_ptr = std::make_unique<SteadyStokesFlow>(grid, 1.0, 1.0);
+  FlowSolver& flow = *flow_ptr;
   IBSystem sys(body, flow);
   sys.set_viscosity_ratio(scene.lambda);
   IntegratorOptions io;
@@ -174,7 +180,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
       "t,D_xz,theta,alpha,delta,volume_change,area_change,centroid_drift,newton,krylov,fluid_solves,dt,wall_seconds";
   meshes::PvdCollection pvd((dir / "capsule.pvd").string(), opt.resume);
   if (opt.resume) {
-    st = read_checkpoint(ckpt_path);
+    st = read_checkpoint(ckpt_path, &flow);
     if (st.x.rows() != mesh.num_nodes()) throw Error(ckpt_path, 0, "checkpoint does not match the scene's mesh");
     integ.restore(st.integ);
     std::ifstream in(dir / "timeseries.csv");
@@ -225,7 +231,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     st.phase = phase.state();
     st.integ = integ.state();
     st.wall = wall0 + wall.seconds();
-    write_checkpoint(ckpt_path, st);
+    write_checkpoint(ckpt_path, st, flow);
   };
 
   if (!opt.resume) {
@@ -267,6 +273,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
       x_prev = st.x - (dt / st.dt_prev) * (st.x - st.x_prev);
       rep = integ.step(x, x_prev, dt);
     }
+    flow.commit();  // the last solve of an accepted step is at its final state
     st.x_prev = st.x;
     st.x = x;
     st.dt_prev = dt;

@@ -1,6 +1,8 @@
 #pragma once
 // The narrow interface between the immersed body and the flow (DESIGN.md, coupling/).
 // Neither side includes the other: shell/ knows nothing of fluid/, fluid/ nothing of shell/.
+#include <iosfwd>
+
 #include <Eigen/Sparse>
 
 #include "fluid/field.hpp"
@@ -36,6 +38,9 @@ public:
   // Cell-centred viscosity field for the next solves (nullptr: uniform). False if unsupported.
   virtual bool set_viscosity(const fluid::Field* /*mu*/) { return false; }
   virtual long solves() const = 0;    // number of solves so far (cost accounting)
+  // Committed state for checkpoints (steady solvers have none).
+  virtual void save_state(std::ostream& /*os*/) const {}
+  virtual void load_state(std::istream& /*is*/) {}
 };
 
 }  // namespace capsflow::coupling

@@ -159,7 +159,9 @@ void validate(const Scene& s) {
   if (!(s.krylov_rtol > 0 && s.krylov_rtol < 1)) bad("time.krylov_rtol", "must be in (0, 1)");
   if (s.refresh_every < 1) bad("time.refresh_every", "must be >= 1");
   if (!(s.dt_min_factor > 0 && s.dt_min_factor <= 1)) bad("time.dt_min_factor", "must be in (0, 1]");
-  if (s.Re > 0) bad("flow.Re", "finite Reynolds number coupling is not implemented yet (use Re = 0: Stokes)");
+  if (s.Re > 0 && s.integrator == "preconditioned")
+    bad("time.integrator", "the preconditioned integrator needs Re = 0 (use jfnk, euler or rk2 at finite Re)");
+  if (s.Re > 100) bad("flow.Re", "must be <= 100 (explicit advection)");
 }
 
 std::string scene_to_toml(const Scene& s) {

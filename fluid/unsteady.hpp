@@ -31,6 +31,20 @@ public:
   const Field& pressure() const { return p_; }
   void reset();  // u = Couette, p = 0, no AB2 history
 
+  // The whole time-stepping state, to try a step and go back (implicit coupling) or checkpoint.
+  struct State {
+    MacField u, nprev;
+    Field p;
+    bool have_prev = false;
+  };
+  State state() const { return {u_, nprev_, p_, have_prev_}; }
+  void restore(const State& s) {
+    u_ = s.u;
+    nprev_ = s.nprev;
+    p_ = s.p;
+    have_prev_ = s.have_prev;
+  }
+
 private:
   Grid g_;
   FlowParams prm_;

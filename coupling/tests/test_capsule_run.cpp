@@ -131,3 +131,26 @@ TEST_CASE("viscosity contrast: a more viscous interior deforms more slowly (lamb
   CHECK(d5 < 0.8 * d1);
   CHECK(d5 > 0.0);
 }
+
+TEST_CASE("finite Reynolds number: Re = 0.01 matches Stokes; Re = 1 resumes bit for bit") {
+  // near steady state (t = 3); in the transient the time-centred u^{n+1/2} lags the Stokes
+  // response by O(dt) (1 % at t = 0.3)
+  Scene s = tiny("jfnk", 3.0);
+  const nlohmann::json r0 = run_capsule(s, quiet(tmpdir("re0")));
+  s.Re = 0.01;
+  const nlohmann::json r1 = run_capsule(s, quiet(tmpdir("re001")));
+  const double d0 = r0["final"]["D_xz"], d1 = r1["final"]["D_xz"];
+  MESSAGE("D at t = 3: Re = 0: " << d0 << ", Re = 0.01: " << d1);
+  CHECK(std::abs(d1 - d0) < 3e-3 * d0);
+  s = tiny("jfnk", 0.3);
+  s.Re = 1.0;
+  const std::string a = tmpdir("re1_full"), b = tmpdir("re1_split");
+  run_capsule(s, quiet(a));
+  RunOptions o = quiet(b);
+  o.stop_at = 0.14;
+  run_capsule(s, o);
+  o.stop_at = -1;
+  o.resume = true;
+  run_capsule(s, o);
+  CHECK((checkpoint_positions(a + "/checkpoint.bin") - checkpoint_positions(b + "/checkpoint.bin")).cwiseAbs().maxCoeff() == 0.0);
+}
