@@ -8,6 +8,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -76,6 +77,24 @@ void run(const Args& a) {
                 << double(r["cost"]["fluid_solves_per_step"]) << std::setw(14) << double(r["cost"]["newton_per_step"])
                 << std::setw(14) << double(r["cost"]["krylov_per_step"]) << std::setprecision(4) << std::setw(10)
                 << double(r["final"]["D_xz"]) << "\n";
+  }
+  // the paper's configuration: implicit midpoint (JFNK) on the projection/ADI scheme at Re = 0.01,
+  // against ours: the same update on the exact Stokes solve (Re = 0) and on the unsteady fast path
+  for (const auto& [name, scheme, Re] : {std::tuple<std::string, std::string, double>{"jfnk + paper scheme, Re=0.01", "paper", 0.01},
+                                         {"jfnk + fast, Re=0.01", "fast", 0.01},
+                                         {"jfnk + Stokes, Re=0", "fast", 0.0}}) {
+    coupling::Scene s = base;
+    s.integrator = "jfnk";
+    s.scheme = scheme;
+    s.Re = Re;
+    const nlohmann::json r = run_one(s, a.out + "/scheme");
+    out["schemes"][name] = {{"wall_seconds", r["cost"]["wall_seconds"]},
+                            {"fluid_solves_per_step", r["cost"]["fluid_solves_per_step"]},
+                            {"final_D", r["final"]["D_xz"]}};
+    if (!a.json)
+      std::cout << "  " << std::left << std::setw(30) << name << std::right << std::fixed << std::setprecision(2)
+                << std::setw(8) << double(r["cost"]["wall_seconds"]) << " s  " << double(r["cost"]["fluid_solves_per_step"])
+                << " solves/step  final D " << std::setprecision(4) << double(r["final"]["D_xz"]) << "\n";
   }
   if (!a.no_dt_search) {
     if (!a.json) std::cout << "largest stable dt (doubling from 0.005; stable = no failure, |dV/V| < 2 %, t = 0.." << a.t_end << ")\n";

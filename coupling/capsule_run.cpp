@@ -158,7 +158,8 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   ShellStructure body(mesh, shell_options(scene),
                       scene.force == "paper" ? shell::IBForceMethod::Paper : shell::IBForceMethod::Nodal);
   std::unique_ptr<FlowSolver> flow_ptr;
-  if (scene.Re > 0) flow_ptr = std::make_unique<UnsteadyFlow>(grid, scene.Re, 1.0);
+  if (scene.scheme == "paper") flow_ptr = make_paper_flow(grid, scene.Re, 1.0);
+  else if (scene.Re > 0) flow_ptr = make_unsteady_flow(grid, scene.Re, 1.0);
   else flow_ptr = std::make_unique<SteadyStokesFlow>(grid, 1.0, 1.0);
   FlowSolver& flow = *flow_ptr;
   IBSystem sys(body, flow);
@@ -336,6 +337,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   s["G"] = scene.G;
   s["lambda"] = scene.lambda;
   s["Re"] = scene.Re;
+  s["scheme"] = scene.scheme;
   s["grid"] = scene.n;
   s["nodes"] = mesh.num_nodes();
   s["elements"] = mesh.num_elements();

@@ -53,7 +53,7 @@ const std::map<std::string, std::map<std::string, Setter>>& keys() {
         {"layers", field(&Scene::layers)},
         {"force", field(&Scene::force)}}},
       {"flow",
-       {{"lambda", field(&Scene::lambda)}, {"Re", field(&Scene::Re)}, {"n", field(&Scene::n)}, {"box", field(&Scene::box)}}},
+       {{"lambda", field(&Scene::lambda)}, {"Re", field(&Scene::Re)}, {"scheme", field(&Scene::scheme)}, {"n", field(&Scene::n)}, {"box", field(&Scene::box)}}},
       {"time",
        {{"integrator", field(&Scene::integrator)},
         {"dt", field(&Scene::dt)},
@@ -162,6 +162,9 @@ void validate(const Scene& s) {
   if (s.Re > 0 && s.integrator == "preconditioned")
     bad("time.integrator", "the preconditioned integrator needs Re = 0 (use jfnk, euler or rk2 at finite Re)");
   if (s.Re > 100) bad("flow.Re", "must be <= 100 (explicit advection)");
+  if (s.scheme != "fast" && s.scheme != "paper") bad("flow.scheme", "expected fast or paper");
+  if (s.scheme == "paper" && !(s.Re > 0)) bad("flow.scheme", "the paper's projection scheme needs Re > 0 (it uses rho/dt)");
+  if (s.scheme == "paper" && s.integrator == "preconditioned") bad("time.integrator", "use jfnk with the paper's scheme");
 }
 
 std::string scene_to_toml(const Scene& s) {
@@ -171,7 +174,7 @@ std::string scene_to_toml(const Scene& s) {
     << "\nbase = \"" << s.base << "\"\nrefine = " << s.refine << "\nmesh_file = \"" << s.mesh_file
     << "\"\ntheta0 = " << s.theta0 << "\n\n[shell]\nlaw = \"" << s.law << "\"\nG = " << s.G << "\nthickness = " << s.thickness
     << "\nc11 = " << s.c11 << "\nc2_ratio = " << s.c2_ratio << "\nlayers = " << s.layers << "\nforce = \"" << s.force
-    << "\"\n\n[flow]\nlambda = " << s.lambda << "\nRe = " << s.Re << "\nn = " << s.n << "\nbox = " << s.box
+    << "\"\n\n[flow]\nlambda = " << s.lambda << "\nRe = " << s.Re << "\nscheme = \"" << s.scheme << "\"\nn = " << s.n << "\nbox = " << s.box
     << "\n\n[time]\nintegrator = \"" << s.integrator << "\"\ndt = " << s.dt << "\nt_end = " << s.t_end
     << "\noutput_every = " << s.output_every << "\nvtk_every = " << s.vtk_every << "\ncheckpoint_every = " << s.checkpoint_every
     << "\nnewton_tol = " << s.newton_tol << "\nkrylov_rtol = " << s.krylov_rtol << "\nrefresh_every = " << s.refresh_every

@@ -27,6 +27,7 @@ struct Scene {
   // [flow]
   double lambda = 1.0;              // viscosity ratio (3)
   double Re = 0.0;                  // Reynolds number (73); 0 = Stokes (the exact fast path)
+  std::string scheme = "fast";      // fast (exact Stokes / unsteady fast path) | paper (52)-(56), needs Re > 0
   int n = 32;                       // cells per direction (cubic box)
   double box = 10.0;                // box side / a
   // [time]

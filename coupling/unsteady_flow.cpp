@@ -9,6 +9,7 @@ namespace capsflow::coupling {
 
 namespace {
 fluid::FlowParams params(double Re, double shear_rate) {
+  if (!(Re > 0)) throw Error("time-stepping flow solvers need Re > 0 (the steady Stokes solver covers Re = 0)");
   fluid::FlowParams p;
   p.rho = Re;  // a = 1, shear rate 1, mu_e = 1: rho = Re (73)
   p.mu = 1.0;
@@ -24,19 +25,18 @@ void get_field(std::istream& is, fluid::Field& f) {
 }
 }  // namespace
 
-UnsteadyFlow::UnsteadyFlow(const fluid::Grid& g, double Re, double shear_rate)
-    : g_(g), flow_(g, params(Re, shear_rate), Re < 1.0 ? 1.0 : 0.5, fluid::KrylovOptions{}, false) {
-  if (!(Re > 0)) throw Error("UnsteadyFlow needs Re > 0 (use the steady Stokes solver at Re = 0)");
-  committed_ = flow_.state();
-}
+template <class Stepper>
+SteppedFlow<Stepper>::SteppedFlow(const fluid::Grid& g, std::unique_ptr<Stepper> stepper)
+    : g_(g), flow_(std::move(stepper)), committed_(flow_->state()) {}
 
-void UnsteadyFlow::solve(const fluid::MacField& f, double dt, fluid::MacField& u, bool background) {
+template <class Stepper>
+void SteppedFlow<Stepper>::solve(const fluid::MacField& f, double dt, fluid::MacField& u, bool background) {
   if (!background)
-    throw Error("the mobility of the unsteady flow is not available: use integrator euler, rk2 or jfnk at Re > 0");
+    throw Error("the mobility of a time-stepping flow is not available: use integrator euler, rk2 or jfnk at Re > 0");
   ++solves_;
-  flow_.restore(committed_);
-  flow_.step(f, dt);
-  u = flow_.velocity();
+  flow_->restore(committed_);
+  flow_->step(f, dt);
+  u = flow_->velocity();
   for (int c = 0; c < 3; ++c) {  // time-centred u^{n+1/2}
     fluid::Field& a = u[c];
     const fluid::Field& b = committed_.u[c];
@@ -44,12 +44,14 @@ void UnsteadyFlow::solve(const fluid::MacField& f, double dt, fluid::MacField& u
   }
 }
 
-bool UnsteadyFlow::set_viscosity(const fluid::Field* mu) {
-  flow_.set_viscosity(mu);
+template <class Stepper>
+bool SteppedFlow<Stepper>::set_viscosity(const fluid::Field* mu) {
+  flow_->set_viscosity(mu);
   return true;
 }
 
-void UnsteadyFlow::save_state(std::ostream& os) const {
+template <class Stepper>
+void SteppedFlow<Stepper>::save_state(std::ostream& os) const {
   for (int c = 0; c < 3; ++c) put_field(os, committed_.u[c]);
   for (int c = 0; c < 3; ++c) put_field(os, committed_.nprev[c]);
   put_field(os, committed_.p);
@@ -57,7 +59,8 @@ void UnsteadyFlow::save_state(std::ostream& os) const {
   os.write(&h, 1);
 }
 
-void UnsteadyFlow::load_state(std::istream& is) {
+template <class Stepper>
+void SteppedFlow<Stepper>::load_state(std::istream& is) {
   for (int c = 0; c < 3; ++c) get_field(is, committed_.u[c]);
   for (int c = 0; c < 3; ++c) get_field(is, committed_.nprev[c]);
   get_field(is, committed_.p);
@@ -65,7 +68,21 @@ void UnsteadyFlow::load_state(std::istream& is) {
   is.read(&h, 1);
   if (!is) throw Error("checkpoint: truncated flow state");
   committed_.have_prev = h != 0;
-  flow_.restore(committed_);
+  flow_->restore(committed_);
+}
+
+template class SteppedFlow<fluid::UnsteadyStokes>;
+template class SteppedFlow<fluid::ProjectionADI>;
+
+std::unique_ptr<FlowSolver> make_unsteady_flow(const fluid::Grid& g, double Re, double shear_rate) {
+  return std::make_unique<UnsteadyFlow>(
+      g, std::make_unique<fluid::UnsteadyStokes>(g, params(Re, shear_rate), Re < 1.0 ? 1.0 : 0.5, fluid::KrylovOptions{},
+                                                 false));
+}
+
+std::unique_ptr<FlowSolver> make_paper_flow(const fluid::Grid& g, double Re, double shear_rate) {
+  return std::make_unique<PaperFlow>(
+      g, std::make_unique<fluid::ProjectionADI>(g, params(Re, shear_rate), fluid::PoissonFFT::Method::Tridiagonal, false));
 }
 
 }  // namespace capsflow::coupling

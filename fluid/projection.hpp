@@ -33,6 +33,20 @@ public:
   Field& pressure() { return p_; }
   const Field& pressure() const { return p_; }
   void reset();  // u = Couette, p = 0, forget the AB2 history
+
+  // The whole time-stepping state, to try a step and go back (implicit coupling) or checkpoint.
+  struct State {
+    MacField u, nprev;
+    Field p;
+    bool have_prev = false;
+  };
+  State state() const { return {u_, nprev_, p_, have_prev_}; }
+  void restore(const State& s) {
+    u_ = s.u;
+    nprev_ = s.nprev;
+    p_ = s.p;
+    have_prev_ = s.have_prev;
+  }
   std::size_t memory_bytes() const {
     std::size_t b = poisson_.memory_bytes() + (p_.size() + div_.size() + phi_.size() + adi_work_.size()) * sizeof(double);
     for (const MacField* f : {&u_, &d_, &tmp_, &nprev_}) b += 3 * f->u.size() * sizeof(double);

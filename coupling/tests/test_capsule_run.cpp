@@ -154,3 +154,16 @@ TEST_CASE("finite Reynolds number: Re = 0.01 matches Stokes; Re = 1 resumes bit 
   run_capsule(s, o);
   CHECK((checkpoint_positions(a + "/checkpoint.bin") - checkpoint_positions(b + "/checkpoint.bin")).cwiseAbs().maxCoeff() == 0.0);
 }
+
+TEST_CASE("the paper's projection/ADI scheme as the flow solver runs and agrees with the fast path") {
+  Scene s = tiny("jfnk", 1.0);
+  s.Re = 0.01;
+  const nlohmann::json fast = run_capsule(s, quiet(tmpdir("scheme_fast")));
+  s.scheme = "paper";
+  const nlohmann::json paper = run_capsule(s, quiet(tmpdir("scheme_paper")));
+  const double df = fast["final"]["D_xz"], dp = paper["final"]["D_xz"];
+  MESSAGE("D at t = 1: fast path " << df << ", paper's scheme " << dp);
+  CHECK(std::abs(dp - df) < 0.05 * df);  // the projection's splitting error at this coarse grid
+  s.Re = 0;
+  CHECK_THROWS_WITH_AS(validate(s), doctest::Contains("needs Re > 0"), Error);
+}

@@ -24,6 +24,7 @@ TEST_CASE("scene defaults, parsing and round trip") {
   CHECK(r.n == s.n);
   CHECK(r.dt == s.dt);
   CHECK(r.newton_tol == s.newton_tol);
+  CHECK(r.scheme == s.scheme);
 }
 
 TEST_CASE("bad scenes give errors naming file, line and key") {
