@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""Viscosity-ratio study of the spherical neo-Hookean capsule (paper Figs. 5-6): steady D and theta
+against G for lambda = 0.2, 1, 5 on one resolution. Usage: plot_lambda.py RESULTS_DIR [GRID]
+(reads lambda*_g*_nGRID/ and g*_nGRID/ summaries; writes lambda_study.{csv,png})."""
+import csv
+import glob
+import json
+import math
+import os
+import re
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main(d, grid="32"):
+    rows = []
+    for sj in glob.glob(os.path.join(d, "*_n" + grid, "summary.json")):
+        name = os.path.basename(os.path.dirname(sj))
+        if not re.match(r"(lambda[0-9.]+_)?g[0-9.]+_n" + grid + "$", name):
+            continue
+        with open(sj) as f:
+            s = json.load(f)
+        rows.append({"lambda": s["lambda"], "G": s["G"], "D": s["steady"]["D_xz"], "theta_over_pi": s["steady"]["theta"] / math.pi,
+                     "t": s["t"], "max_abs_volume_change": s["max_abs_volume_change"], "wall_seconds": s["cost"]["wall_seconds"]})
+    rows.sort(key=lambda r: (r["lambda"], r["G"]))
+    with open(os.path.join(d, "lambda_study.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    print(f'{"lambda":>7} {"G":>7} {"D":>7} {"theta/pi":>9} {"t":>5} {"|dV/V|":>8} {"s":>7}')
+    for r in rows:
+        print(f'{r["lambda"]:7.2f} {r["G"]:7.4f} {r["D"]:7.4f} {r["theta_over_pi"]:9.4f} {r["t"]:5.1f} {r["max_abs_volume_change"]:8.1e} {r["wall_seconds"]:7.1f}')
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    for lam in sorted({r["lambda"] for r in rows}):
+        pts = [r for r in rows if r["lambda"] == lam and r["G"] >= 0.05]
+        ax[0].plot([p["G"] for p in pts], [p["D"] for p in pts], "o-", label=f"$\\lambda$ = {lam:g}")
+        ax[1].plot([p["G"] for p in pts], [p["theta_over_pi"] for p in pts], "o-", label=f"$\\lambda$ = {lam:g}")
+    ax[0].set_ylabel("steady $D_{xz}$")
+    ax[1].set_ylabel(r"steady $\theta/\pi$")
+    for a in ax:
+        a.set_xlabel("G")
+        a.grid(True, alpha=0.3)
+        a.legend(fontsize=8)
+    fig.suptitle(f"neo-Hookean sphere, Stokes flow, {grid}$^3$ grid: viscosity ratio", fontsize=9)
+    fig.tight_layout()
+    out = os.path.join(d, "lambda_study.png")
+    fig.savefig(out + ".tmp.png", dpi=100)
+    os.replace(out + ".tmp.png", out)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else ".", sys.argv[2] if len(sys.argv) > 2 else "32")
