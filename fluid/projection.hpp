@@ -4,6 +4,8 @@
 // transpose part explicit, pressure-increment projection with an FFT Poisson solve.
 #include <memory>
 
+#include "fluid/stepper_state.hpp"
+
 #include "fluid/operators.hpp"
 #include "fluid/poisson.hpp"
 #include "fluid/viscosity.hpp"
@@ -35,11 +37,7 @@ public:
   void reset();  // u = Couette, p = 0, forget the AB2 history
 
   // The whole time-stepping state, to try a step and go back (implicit coupling) or checkpoint.
-  struct State {
-    MacField u, nprev;
-    Field p;
-    bool have_prev = false;
-  };
+  using State = StepperState;
   State state() const { return {u_, nprev_, p_, have_prev_}; }
   void restore(const State& s) {
     u_ = s.u;

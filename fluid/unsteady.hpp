@@ -7,6 +7,8 @@
 // L-stable, for very small Re). rho = 0 gives the steady Stokes solve every step.
 #include <memory>
 
+#include "fluid/stepper_state.hpp"
+
 #include "fluid/projection.hpp"
 #include "fluid/stokes_varmu.hpp"
 #include "fluid/viscosity.hpp"
@@ -32,11 +34,7 @@ public:
   void reset();  // u = Couette, p = 0, no AB2 history
 
   // The whole time-stepping state, to try a step and go back (implicit coupling) or checkpoint.
-  struct State {
-    MacField u, nprev;
-    Field p;
-    bool have_prev = false;
-  };
+  using State = StepperState;
   State state() const { return {u_, nprev_, p_, have_prev_}; }
   void restore(const State& s) {
     u_ = s.u;
