@@ -51,6 +51,10 @@ function(capsflow_add_tests name)
   target_link_libraries(${name} PRIVATE doctest::doctest capsflow_warnings ${T_DEPS})
   target_compile_definitions(${name} PRIVATE
     CAPSFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}" CAPSFLOW_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set(env "")
+  if(CAPSFLOW_SANITIZE)  # libgmsh leaks its own allocations: suppressed, ours are still reported
+    set(env ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/cmake/lsan.supp")
+  endif()
   doctest_discover_tests(${name} TEST_PREFIX "${name}:"
-    PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT})
+    PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT} ${env})
 endfunction()
