@@ -1,14 +1,18 @@
-// capsflow bench shear — cost of the coupled capsule run per time integrator (wall time, fluid
-// solves per step, Newton/Krylov iterations) and the largest stable time step, explicit vs
-// implicit, on the neo-Hookean sphere in shear (scene apps/scenes/sphere_nh_G0.1.toml by default).
+// capsflow bench shear — cost against accuracy of the coupled capsule run: per time integrator
+// (explicit, adaptive, the paper's implicit midpoint by JFNK, preconditioned) and for the paper's
+// fluid scheme, wall time, fluid solves per step and the error of the final D against a small-step
+// reference on the same grid; the speed-up at equal accuracy; the largest stable time step,
+// explicit vs implicit. Neo-Hookean sphere in shear (apps/scenes/sphere_nh_G0.1.toml by default).
 //
 //   capsflow bench shear                                # t = 2 at 32^3, 642 nodes; dt search at G = 0.1, 0.0125
 //   capsflow bench shear --t-end 10 --set flow.n=64 --set capsule.refine=3 --json
+//   capsflow bench shear --accuracy 1e-3 --tolerance 1e-3 --no-dt-search
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <memory>
-#include <tuple>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -24,12 +28,16 @@ struct Args {
   std::vector<std::string> overrides;
   double t_end = 2.0;
   std::vector<double> dt_G = {0.1, 0.0125};
+  double dt_start = 0.005, dt_search_t = 2.0;
+  bool no_cost = false;
+  double accuracy = 1e-3;   // |D - D_ref| at t_end for "equal accuracy"
+  double tolerance = 1e-3;  // local error tolerance of the adaptive runs
   bool json = false, no_dt_search = false;
 };
 
 coupling::Scene base_scene(const Args& a) {
   coupling::Scene s = coupling::load_scene(a.scene);
-  for (const auto& o : a.overrides) coupling::apply_override(s, o);
+  coupling::apply_overrides(s, a.overrides);
   s.t_end = a.t_end;
   s.vtk_every = 0;
   return s;
@@ -55,57 +63,116 @@ bool stable(const coupling::Scene& s, const std::string& dir) {
   }
 }
 
+struct Config {
+  std::string name, integrator, scheme = "fast";
+  double Re = 0, dt_factor = 1;
+  bool adaptive = false;
+};
+
+nlohmann::json measure(const coupling::Scene& base, const Config& c, const Args& a, double D_ref) {
+  coupling::Scene s = base;
+  s.integrator = c.integrator;
+  s.scheme = c.scheme;
+  s.Re = c.Re;
+  s.dt = base.dt * c.dt_factor;
+  s.adaptive = c.adaptive;
+  if (c.adaptive) s.tolerance = a.tolerance;
+  const nlohmann::json r = run_one(s, a.out + "/run");
+  const double D = r["final"]["D_xz"];
+  return {{"integrator", c.integrator}, {"scheme", c.scheme}, {"Re", c.Re}, {"dt", s.dt}, {"adaptive", c.adaptive},
+          {"mean_dt", r["mean_dt"]}, {"wall_seconds", r["cost"]["wall_seconds"]},
+          {"fluid_solves_per_step", r["cost"]["fluid_solves_per_step"]}, {"fluid_solves", r["cost"]["fluid_solves"]},
+          {"newton_per_step", r["cost"]["newton_per_step"]}, {"krylov_per_step", r["cost"]["krylov_per_step"]},
+          {"final_D", D}, {"D_error", std::abs(D - D_ref)}, {"max_abs_volume_change", r["max_abs_volume_change"]}};
+}
+
+void print_row(const std::string& name, const nlohmann::json& m) {
+  std::cout << "  " << std::left << std::setw(34) << name << std::right << std::fixed << std::setprecision(2)
+            << std::setw(9) << double(m["wall_seconds"]) << std::setw(9) << double(m["fluid_solves_per_step"])
+            << std::setw(9) << double(m["mean_dt"]) * 1 << std::setprecision(4) << std::setw(9) << double(m["final_D"])
+            << std::scientific << std::setprecision(1) << std::setw(10) << double(m["D_error"]) << std::defaultfloat << "\n";
+}
+
+void cost_table(const Args& a, const coupling::Scene& base, nlohmann::json& out) {
+  // reference: the same grid and mesh, Stokes, explicit midpoint at dt/8 (time error ~1e-6 in D)
+  coupling::Scene rs = base;
+  rs.integrator = "rk2";
+  rs.dt = base.dt / 8;
+  rs.output_every = std::max(base.output_every, rs.dt);
+  const nlohmann::json ref = run_one(rs, a.out + "/reference");
+  const double D_ref = ref["final"]["D_xz"];
+  out["reference"] = {{"integrator", "rk2"}, {"dt", rs.dt}, {"final_D", D_ref}, {"wall_seconds", ref["cost"]["wall_seconds"]}};
+  out["accuracy"] = a.accuracy;
+  if (!a.json)
+    std::cout << "coupled run cost: " << base.shape << ", G = " << base.G << ", grid " << base.n << "^3, t = 0.." << a.t_end
+              << ", dt = " << base.dt << "; D error against rk2 at dt/8 (D_ref = " << std::setprecision(6) << D_ref << ")\n"
+              << "  configuration                      wall [s] solves/st  mean dt  final D   |D-Dref|\n";
+  // (a) explicit, (c) ours, (b) the paper's update on the fast Stokes path, adaptive variants
+  const std::vector<Config> ours = {{"euler", "euler"},
+                                    {"rk2", "rk2"},
+                                    {"rk2, adaptive", "rk2", "fast", 0, 1, true},
+                                    {"jfnk", "jfnk"},
+                                    {"jfnk, adaptive", "jfnk", "fast", 0, 1, true},
+                                    {"preconditioned", "preconditioned"}};
+  std::string fastest;
+  double fastest_wall = 0;
+  for (const Config& c : ours) {
+    const nlohmann::json m = measure(base, c, a, D_ref);
+    out["integrators"][c.name] = m;
+    if (!a.json) print_row(c.name, m);
+    if (double(m["D_error"]) <= a.accuracy && (fastest.empty() || double(m["wall_seconds"]) < fastest_wall)) {
+      fastest = c.name;
+      fastest_wall = m["wall_seconds"];
+    }
+  }
+  // the paper's configuration: implicit midpoint (JFNK) on the projection/ADI scheme at Re = 0.01,
+  // at dt, dt/2, ... until its D error meets the accuracy (its splitting error falls with dt);
+  // and the same update on the unsteady fast path at Re = 0.01
+  double paper_wall = 0;
+  for (double f = 1; f >= 1.0 / 8 - 1e-12; f *= 0.5) {
+    const Config c{"jfnk + paper scheme, Re=0.01, dt/" + std::to_string(int(std::lround(1 / f))), "jfnk", "paper", 0.01, f};
+    const nlohmann::json m = measure(base, c, a, D_ref);
+    out["paper_configuration"].push_back(m);
+    if (!a.json) print_row(c.name, m);
+    if (double(m["D_error"]) <= a.accuracy) {
+      paper_wall = m["wall_seconds"];
+      break;
+    }
+  }
+  {
+    const Config c{"jfnk + fast unsteady, Re=0.01", "jfnk", "fast", 0.01};
+    const nlohmann::json m = measure(base, c, a, D_ref);
+    out["schemes"]["jfnk + fast unsteady, Re=0.01"] = m;
+    if (!a.json) print_row(c.name, m);
+  }
+  out["equal_accuracy"] = {{"accuracy", a.accuracy}, {"fastest", fastest}, {"fastest_wall_seconds", fastest_wall},
+                           {"paper_wall_seconds", paper_wall},
+                           {"speedup", fastest_wall > 0 && paper_wall > 0 ? paper_wall / fastest_wall : 0.0}};
+  if (!a.json) {
+    std::cout << std::setprecision(3) << "at equal accuracy (|D - D_ref| <= " << a.accuracy << "): fastest " << (fastest.empty() ? "(none)" : fastest)
+              << " " << fastest_wall << " s";
+    if (paper_wall > 0 && fastest_wall > 0) std::cout << ", paper's configuration " << paper_wall << " s: " << paper_wall / fastest_wall << "x";
+    else std::cout << ", the paper's configuration did not reach it down to dt/8";
+    std::cout << "\n";
+  }
+}
+
 void run(const Args& a) {
   nlohmann::json out;
   const coupling::Scene base = base_scene(a);
-  if (!a.json)
-    std::cout << "coupled run cost: " << base.shape << ", G = " << base.G << ", grid " << base.n << "^3, t = 0.." << a.t_end
-              << ", dt = " << base.dt << "\n  integrator        wall [s]   solves/step   newton/step   krylov/step   final D\n";
-  for (const std::string k : {"euler", "rk2", "jfnk", "preconditioned"}) {
-    coupling::Scene s = base;
-    s.integrator = k;
-    const nlohmann::json r = run_one(s, a.out + "/" + k);
-    out["integrators"][k] = {{"wall_seconds", r["cost"]["wall_seconds"]},
-                             {"fluid_solves_per_step", r["cost"]["fluid_solves_per_step"]},
-                             {"newton_per_step", r["cost"]["newton_per_step"]},
-                             {"krylov_per_step", r["cost"]["krylov_per_step"]},
-                             {"final_D", r["final"]["D_xz"]},
-                             {"max_abs_volume_change", r["max_abs_volume_change"]}};
-    if (!a.json)
-      std::cout << "  " << std::left << std::setw(16) << k << std::right << std::fixed << std::setprecision(2)
-                << std::setw(10) << double(r["cost"]["wall_seconds"]) << std::setw(14)
-                << double(r["cost"]["fluid_solves_per_step"]) << std::setw(14) << double(r["cost"]["newton_per_step"])
-                << std::setw(14) << double(r["cost"]["krylov_per_step"]) << std::setprecision(4) << std::setw(10)
-                << double(r["final"]["D_xz"]) << "\n";
-  }
-  // the paper's configuration: implicit midpoint (JFNK) on the projection/ADI scheme at Re = 0.01,
-  // against ours: the same update on the exact Stokes solve (Re = 0) and on the unsteady fast path
-  for (const auto& [name, scheme, Re] : {std::tuple<std::string, std::string, double>{"jfnk + paper scheme, Re=0.01", "paper", 0.01},
-                                         {"jfnk + fast, Re=0.01", "fast", 0.01},
-                                         {"jfnk + Stokes, Re=0", "fast", 0.0}}) {
-    coupling::Scene s = base;
-    s.integrator = "jfnk";
-    s.scheme = scheme;
-    s.Re = Re;
-    const nlohmann::json r = run_one(s, a.out + "/scheme");
-    out["schemes"][name] = {{"wall_seconds", r["cost"]["wall_seconds"]},
-                            {"fluid_solves_per_step", r["cost"]["fluid_solves_per_step"]},
-                            {"final_D", r["final"]["D_xz"]}};
-    if (!a.json)
-      std::cout << "  " << std::left << std::setw(30) << name << std::right << std::fixed << std::setprecision(2)
-                << std::setw(8) << double(r["cost"]["wall_seconds"]) << " s  " << double(r["cost"]["fluid_solves_per_step"])
-                << " solves/step  final D " << std::setprecision(4) << double(r["final"]["D_xz"]) << "\n";
-  }
+  if (!a.no_cost) cost_table(a, base, out);
   if (!a.no_dt_search) {
-    if (!a.json) std::cout << "largest stable dt (doubling from 0.005; stable = no failure, |dV/V| < 2 %, t = 0.." << a.t_end << ")\n";
+    if (!a.json)
+      std::cout << "largest stable dt (doubling from " << a.dt_start << "; stable = no failure, |dV/V| < 2 %, t = 0..max(" << a.dt_search_t << ", 40 dt))\n";
     for (double G : a.dt_G) {
-      for (const std::string k : {"euler", "jfnk"}) {
+      for (const std::string k : {"euler", "rk2", "jfnk"}) {
         double best = 0;
-        for (double dt = 0.005; dt <= 0.5 + 1e-12; dt *= 2) {
+        for (double dt = a.dt_start; dt <= 1.0 + 1e-12; dt *= 2) {
           coupling::Scene s = base;
           s.G = G;
           s.integrator = k;
           s.dt = dt;
+          s.t_end = std::max(a.dt_search_t, 40 * dt);  // at least 40 steps: time for an instability to grow
           s.output_every = std::max(dt, base.output_every);
           if (!stable(s, a.out + "/dt_search")) break;
           best = dt;
@@ -125,6 +192,11 @@ const RegisterCommand reg("bench shear", "cost per integrator and largest stable
   sub.add_option("--t-end", a->t_end, "simulated time per run")->capture_default_str();
   sub.add_option("--dt-G", a->dt_G, "G values of the stable-dt search")->delimiter(',')->capture_default_str();
   sub.add_option("--out", a->out, "scratch directory for the runs")->capture_default_str();
+  sub.add_option("--accuracy", a->accuracy, "D error that counts as equal accuracy")->capture_default_str();
+  sub.add_option("--tolerance", a->tolerance, "local error tolerance of the adaptive runs")->capture_default_str();
+  sub.add_option("--dt-start", a->dt_start, "first dt of the stable-dt search (doubled)")->capture_default_str();
+  sub.add_option("--dt-search-t", a->dt_search_t, "simulated time per run of the stable-dt search")->capture_default_str();
+  sub.add_flag("--no-cost", a->no_cost, "skip the cost/accuracy table (stable-dt search only)");
   sub.add_flag("--no-dt-search", a->no_dt_search, "skip the stable-dt search");
   sub.add_flag("--json", a->json, "print one JSON object");
   sub.callback([a] { run(*a); });

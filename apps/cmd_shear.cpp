@@ -36,7 +36,7 @@ void run(const Args& a) {
   }
   if (a.scene.empty()) throw Error("capsflow shear: give a scene file (or --print-default-scene)");
   coupling::Scene scene = coupling::load_scene(a.scene);
-  for (const auto& o : a.overrides) coupling::apply_override(scene, o);
+  coupling::apply_overrides(scene, a.overrides);
   coupling::RunOptions o;
   o.out = a.out;
   o.resume = a.resume;

@@ -12,6 +12,7 @@ set(COUPLING_SOURCES
   integrators.cpp
   scene.cpp
   capsule_run.cpp
+  volume_correction.cpp
 )
 set(COUPLING_HEADERS
   ib_kernel.hpp
@@ -27,6 +28,7 @@ set(COUPLING_HEADERS
   integrators.hpp
   scene.hpp
   capsule_run.hpp
+  volume_correction.hpp
 )
 set(COUPLING_DEPS capsflow::fluid capsflow::shell capsflow::meshes capsflow::common Eigen3::Eigen capsflow_suitesparse
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
@@ -40,6 +42,7 @@ set(COUPLING_UNIT_TESTS
   tests/test_diagnostics.cpp
   tests/test_gmres.cpp
   tests/test_scene.cpp
+  tests/test_volume_correction.cpp
 )
 capsflow_add_tests(coupling_unit LABEL unit SOURCES ${COUPLING_UNIT_TESTS} DEPS capsflow::coupling)
 

@@ -1,5 +1,6 @@
 #include "coupling/capsule_run.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +20,7 @@
 #include "coupling/shell_structure.hpp"
 #include "coupling/stokes_flow.hpp"
 #include "coupling/unsteady_flow.hpp"
+#include "coupling/volume_correction.hpp"
 #include "meshes/checks.hpp"
 #include "meshes/gmsh_io.hpp"
 #include "meshes/shapes.hpp"
@@ -77,6 +79,8 @@ struct Checkpoint {
   long fluid_solves = 0, newton = 0, krylov = 0, retries = 0;
   double wall = 0;
   long next_output = 0, next_vtk = 0;
+  double volume_corrected = 0;  // sum of the relative volume errors removed by the correction
+  long rejected = 0;            // adaptive steps rejected for their error estimate
 };
 
 template <class T>
@@ -94,19 +98,19 @@ void take_points(std::istream& i, Points& p) {
   p.resize(n, 3);
   i.read(reinterpret_cast<char*>(p.data()), static_cast<std::streamsize>(sizeof(double) * p.size()));
 }
-const char kMagic[9] = "CAPSCKP1";
+const char kMagic[9] = "CAPSCKP2";
 
 void write_checkpoint(const std::string& path, const Checkpoint& c, const FlowSolver& flow) {
   write_atomic(path, [&](std::ostream& o) {
     o.write(kMagic, 8);
     put(o, c.step); put(o, c.t); put(o, c.dt); put(o, c.dt_prev); put(o, c.good_steps);
     put_points(o, c.x); put_points(o, c.x_prev);
-    put(o, c.phase.started); put(o, c.phase.alpha0); put(o, c.phase.theta0); put(o, c.phase.alpha); put(o, c.phase.theta);
+    put(o, c.phase.started); put(o, c.phase.theta_started); put(o, c.phase.alpha0); put(o, c.phase.theta0); put(o, c.phase.alpha); put(o, c.phase.theta);
     put(o, c.integ.m0); put(o, c.integ.last_dt); put(o, c.integ.steps_since_refresh);
     put(o, c.integ.last_krylov_per_newton); put(o, c.integ.base_krylov_per_newton); put(o, c.integ.has_factor);
     put_points(o, c.integ.x_factor);
     put(o, c.fluid_solves); put(o, c.newton); put(o, c.krylov); put(o, c.retries); put(o, c.wall);
-    put(o, c.next_output); put(o, c.next_vtk);
+    put(o, c.next_output); put(o, c.next_vtk); put(o, c.volume_corrected); put(o, c.rejected);
     flow.save_state(o);
   });
 }
@@ -120,12 +124,12 @@ Checkpoint read_checkpoint(const std::string& path, FlowSolver* flow = nullptr) 
   Checkpoint c;
   take(i, c.step); take(i, c.t); take(i, c.dt); take(i, c.dt_prev); take(i, c.good_steps);
   take_points(i, c.x); take_points(i, c.x_prev);
-  take(i, c.phase.started); take(i, c.phase.alpha0); take(i, c.phase.theta0); take(i, c.phase.alpha); take(i, c.phase.theta);
+  take(i, c.phase.started); take(i, c.phase.theta_started); take(i, c.phase.alpha0); take(i, c.phase.theta0); take(i, c.phase.alpha); take(i, c.phase.theta);
   take(i, c.integ.m0); take(i, c.integ.last_dt); take(i, c.integ.steps_since_refresh);
   take(i, c.integ.last_krylov_per_newton); take(i, c.integ.base_krylov_per_newton); take(i, c.integ.has_factor);
   take_points(i, c.integ.x_factor);
   take(i, c.fluid_solves); take(i, c.newton); take(i, c.krylov); take(i, c.retries); take(i, c.wall);
-  take(i, c.next_output); take(i, c.next_vtk);
+  take(i, c.next_output); take(i, c.next_vtk); take(i, c.volume_corrected); take(i, c.rejected);
   if (!i) throw Error(path, 0, "truncated checkpoint");
   if (flow) flow->load_state(i);
   return c;
@@ -171,6 +175,8 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   io.refresh_every = scene.refresh_every;
   Integrator integ(sys, io);
   const CapsuleDiagnostics diag(mesh);
+  std::unique_ptr<VolumeCorrection> vcorr;
+  if (scene.volume_correction) vcorr = std::make_unique<VolumeCorrection>(mesh, shell::EnclosedVolume(mesh).volume(mesh.x));
 
   Checkpoint st;
   st.x = mesh.x;
@@ -178,7 +184,8 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   st.dt = st.dt_prev = scene.dt;
   std::vector<std::string> rows;  // timeseries lines (rewritten atomically at each output)
   const std::string header =
-      "t,D_xz,theta,alpha,delta,volume_change,area_change,centroid_drift,newton,krylov,fluid_solves,dt,wall_seconds";
+      "t,D_xz,theta,alpha,delta,volume_change,area_change,centroid_drift,newton,krylov,fluid_solves,dt,wall_seconds,"
+      "volume_corrected";
   meshes::PvdCollection pvd((dir / "capsule.pvd").string(), opt.resume);
   if (opt.resume) {
     st = read_checkpoint(ckpt_path, &flow);
@@ -201,11 +208,12 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
 
   auto output = [&](bool vtk) {
     const CapsuleReport r = diag.measure(st.x, false);
-    const PhaseTracker::Angles a = phase.update(r.alpha, r.theta);
+    const PhaseTracker::Angles a = phase.update(r.alpha, r.theta, r.D_xz > 1e-9);
     std::ostringstream o;
     o << std::setprecision(10) << st.t << ',' << r.D_xz << ',' << a.theta << ',' << a.alpha << ',' << a.delta << ','
       << r.volume_change << ',' << r.area_change << ',' << r.centroid_drift.norm() << ',' << step_newton << ','
-      << step_krylov << ',' << step_solves << ',' << st.dt << ',' << wall0 + wall.seconds();
+      << step_krylov << ',' << step_solves << ',' << st.dt << ',' << wall0 + wall.seconds() << ','
+      << st.volume_corrected;
     rows.push_back(o.str());
     write_atomic((dir / "timeseries.csv").string(), [&](std::ostream& os) {
       os << header << '\n';
@@ -257,11 +265,19 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     Points x_prev = st.x - (dt / st.dt_prev) * (st.x - st.x_prev);
     Points x = st.x;
     StepReport rep = integ.step(x, x_prev, dt);
-    while (!rep.converged) {
-      ++st.retries;
-      const double smaller = 0.5 * dt;
-      std::cerr << "\ncapsflow: step at t = " << st.t << " with dt = " << dt << " failed (" << rep.message
-                << "); retrying with dt = " << smaller << "\n";
+    const auto too_inaccurate = [&](const StepReport& r) { return scene.adaptive && r.converged && r.error > scene.tolerance; };
+    while (!rep.converged || too_inaccurate(rep)) {
+      double smaller;
+      if (rep.converged) {  // adaptive: the error estimate exceeds the tolerance
+        ++st.rejected;
+        smaller = dt * std::max(0.2, 0.9 * std::sqrt(scene.tolerance / rep.error));
+        rep.message = "error estimate " + std::to_string(rep.error) + " above time.tolerance";
+      } else {
+        ++st.retries;
+        smaller = 0.5 * dt;
+        std::cerr << "\ncapsflow: step at t = " << st.t << " with dt = " << dt << " failed (" << rep.message
+                  << "); retrying with dt = " << smaller << "\n";
+      }
       if (smaller < scene.dt * scene.dt_min_factor - 1e-15) {
         checkpoint();
         throw Error("the run went unstable at t = " + std::to_string(st.t) + " (" + rep.message +
@@ -275,6 +291,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
       rep = integ.step(x, x_prev, dt);
     }
     flow.commit();  // the last solve of an accepted step is at its final state
+    if (vcorr) st.volume_corrected += vcorr->apply(x);
     st.x_prev = st.x;
     st.x = x;
     st.dt_prev = dt;
@@ -287,7 +304,15 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     step_krylov = rep.krylov;
     step_solves = rep.fluid_solves;
     last_residual = rep.residual;
-    if (++st.good_steps >= 10 && st.dt < scene.dt) {  // recover the nominal step after a retry
+    if (scene.adaptive) {
+      // error control: dt_new = dt (tol / err)^(1/2) (the estimates are O(dt^2)), with a safety
+      // factor and at most 2x growth; a step cut short to land on an output time keeps the old dt
+      if (rep.error >= 0) {
+        const double f = rep.error > 0 ? std::clamp(0.9 * std::sqrt(scene.tolerance / rep.error), 0.2, 2.0) : 2.0;
+        const bool clipped = dt < st.dt * (1 - 1e-9);
+        if (!(clipped && f >= 1)) st.dt = std::clamp(dt * f, scene.dt * scene.dt_min_factor, scene.dt_max);
+      }
+    } else if (++st.good_steps >= 10 && st.dt < scene.dt) {  // recover the nominal step after a retry
       st.dt = std::min(scene.dt, 2 * st.dt);
       st.good_steps = 0;
     }
@@ -346,12 +371,17 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   s["t"] = st.t;
   s["steps"] = st.step;
   s["retries"] = st.retries;
+  s["adaptive"] = scene.adaptive;
+  s["rejected"] = st.rejected;
+  s["mean_dt"] = st.step > 0 ? st.t / double(st.step) : 0.0;
   s["final"] = {{"D_xz", fin.D_xz}, {"theta", phase.state().theta}, {"volume_change", fin.volume_change},
                 {"area_change", fin.area_change}, {"min_angle_deg", fin.quality.min_angle_deg},
                 {"max_aspect_ratio", fin.quality.max_aspect_ratio}};
   s["steady"] = {{"D_xz", cnt ? Dsum / cnt : fin.D_xz}, {"theta", cnt ? thsum / cnt : phase.state().theta},
                  {"window", "mean over the last 20% of the run"}};
   s["max_abs_volume_change"] = maxdv;
+  s["volume_correction"] = scene.volume_correction;
+  s["volume_corrected"] = st.volume_corrected;  // the leak the correction removed (relative, summed)
   s["cost"] = {{"wall_seconds", wall0 + wall.seconds()},
                {"fluid_solves", st.fluid_solves},
                {"fluid_solves_per_step", double(st.fluid_solves) / double(std::max(1L, st.step))},

@@ -36,14 +36,18 @@ double tank_treading_angle(const Eigen::Vector3d& node, const Eigen::Vector3d& c
   return fold_half_turn(std::atan2(d.z(), d.x()));
 }
 
-PhaseTracker::Angles PhaseTracker::update(double alpha_raw, double theta_raw) {  // eq. (75)
+PhaseTracker::Angles PhaseTracker::update(double alpha_raw, double theta_raw, bool theta_defined) {  // eq. (75)
   auto unwrap = [](double raw, double prev) { return raw + M_PI * std::round((prev - raw) / M_PI); };
   if (!s_.started) {
     s_.started = true;
     s_.alpha0 = s_.alpha = alpha_raw;
-    s_.theta0 = s_.theta = theta_raw;
   } else {
     s_.alpha = unwrap(alpha_raw, s_.alpha);
+  }
+  if (!s_.theta_started) {
+    s_.theta0 = s_.theta = theta_raw;
+    s_.theta_started = theta_defined;
+  } else {
     s_.theta = unwrap(theta_raw, s_.theta);
   }
   return {s_.alpha, s_.theta, s_.alpha - s_.theta - (s_.alpha0 - s_.theta0)};

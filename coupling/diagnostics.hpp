@@ -42,7 +42,8 @@ class PhaseTracker {
 public:
   struct State {
     bool started = false;
-    double alpha0 = 0, theta0 = 0;  // first values (the unwrapping starts from them)
+    bool theta_started = false;     // theta is undefined while the shape is a sphere (D = 0)
+    double alpha0 = 0, theta0 = 0;  // first (defined) values (the unwrapping starts from them)
     double alpha = 0, theta = 0;    // last unwrapped values
   };
   struct Angles {
@@ -50,7 +51,9 @@ public:
   };
   PhaseTracker() = default;
   explicit PhaseTracker(const State& s) : s_(s) {}
-  Angles update(double alpha_raw, double theta_raw);
+  // theta_defined = false (e.g. D_xz below round-off: a sphere has no axis) keeps theta at its raw
+  // value and starts the unwrapping, and theta0, at the first defined one.
+  Angles update(double alpha_raw, double theta_raw, bool theta_defined = true);
   const State& state() const { return s_; }
   void reset() { s_ = State{}; }
 

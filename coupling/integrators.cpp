@@ -58,8 +58,10 @@ StepReport Integrator::explicit_step(Points& x, double dt) {
   Points U;
   sys_.marker_velocity(x, dt, U);
   if (opt_.kind == IntegratorKind::RK2) {
+    const Points U0 = U;
     const Points xh = x + 0.5 * dt * U;
     sys_.marker_velocity(xh, dt, U);
+    rep.error = dt * inf_norm(U - U0);  // x_rk2 - x_euler
   }
   if (!U.allFinite()) {
     rep.converged = false;
@@ -203,6 +205,8 @@ StepReport Integrator::implicit_step(Points& x, const Points& x_prev, double dt)
   }
   rep.fluid_solves = sys_.fluid_solves() - s0;
   if (rep.converged) {
+    // no estimate at a first step (no x^{n-1}: the predictor is x^n itself)
+    rep.error = (xn.array() == x_prev.array()).all() ? -1.0 : inf_norm(xk - (2.0 * xn - x_prev));
     x = xk;
     if (pre && rep.newton > 0) {
       last_krylov_per_newton_ = rep.krylov / rep.newton;

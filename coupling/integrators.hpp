@@ -37,6 +37,10 @@ struct StepReport {
   long fluid_solves = 0;
   double residual = 0;        // final ||g||_inf
   bool refactorised = false;
+  // Local error estimate for adaptive steps (a length, units of a), < 0 if none:
+  //   rk2  |x_rk2 - x_euler|_inf (the embedded Euler step, O(dt^2))
+  //   jfnk |x^{n+1} - x^(0)|_inf (predictor 2x^n - x^{n-1} against the converged step, O(dt^2))
+  double error = -1;
   std::string message;
 };
 

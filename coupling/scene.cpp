@@ -21,6 +21,9 @@ T get(const toml::node& n, const std::string& where) {
   if constexpr (std::is_same_v<T, std::string>) {
     if (auto v = n.value<std::string>()) return *v;
     throw Error(where + ": expected a string");
+  } else if constexpr (std::is_same_v<T, bool>) {
+    if (n.is_boolean()) return *n.value<bool>();
+    throw Error(where + ": expected true or false");
   } else if constexpr (std::is_same_v<T, int>) {
     if (n.is_integer()) return static_cast<int>(*n.value<int64_t>());
     throw Error(where + ": expected an integer");
@@ -64,7 +67,11 @@ const std::map<std::string, std::map<std::string, Setter>>& keys() {
         {"newton_tol", field(&Scene::newton_tol)},
         {"krylov_rtol", field(&Scene::krylov_rtol)},
         {"refresh_every", field(&Scene::refresh_every)},
-        {"dt_min_factor", field(&Scene::dt_min_factor)}}},
+        {"dt_min_factor", field(&Scene::dt_min_factor)},
+        {"volume_correction", field(&Scene::volume_correction)},
+        {"adaptive", field(&Scene::adaptive)},
+        {"tolerance", field(&Scene::tolerance)},
+        {"dt_max", field(&Scene::dt_max)}}},
   };
   return k;
 }
@@ -102,7 +109,8 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   return s;
 }
 
-void apply_override(Scene& s, const std::string& assignment) {
+namespace {
+void set_key(Scene& s, const std::string& assignment) {
   const auto eq = assignment.find('='), dot = assignment.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq)
     throw Error("--set '" + assignment + "': expected section.key=value");
@@ -118,7 +126,17 @@ void apply_override(Scene& s, const std::string& assignment) {
     throw Error("--set '" + assignment + "': bad value (" + std::string(e.description()) + ")");
   }
   kt->second(s, *t.get("v"), "--set " + sec + "." + key);
+}
+}  // namespace
+
+void apply_override(Scene& s, const std::string& assignment) {
+  set_key(s, assignment);
   validate(s);
+}
+
+void apply_overrides(Scene& s, const std::vector<std::string>& assignments) {
+  for (const auto& a : assignments) set_key(s, a);
+  validate(s);  // once, after all of them: the order of --set options does not matter
 }
 
 Scene load_scene(const std::string& path) {
@@ -159,6 +177,11 @@ void validate(const Scene& s) {
   if (!(s.krylov_rtol > 0 && s.krylov_rtol < 1)) bad("time.krylov_rtol", "must be in (0, 1)");
   if (s.refresh_every < 1) bad("time.refresh_every", "must be >= 1");
   if (!(s.dt_min_factor > 0 && s.dt_min_factor <= 1)) bad("time.dt_min_factor", "must be in (0, 1]");
+  if (s.adaptive && s.integrator == "euler")
+    bad("time.adaptive", "needs an error estimate: use rk2, jfnk or preconditioned (euler has none)");
+  if (!(s.tolerance > 0)) bad("time.tolerance", "must be positive");
+  if (!(s.dt_max > 0)) bad("time.dt_max", "must be positive");
+  if (s.adaptive && s.dt_max < s.dt) bad("time.dt_max", "must be >= time.dt");
   if (s.Re > 0 && s.integrator == "preconditioned")
     bad("time.integrator", "the preconditioned integrator needs Re = 0 (use jfnk, euler or rk2 at finite Re)");
   if (s.Re > 100) bad("flow.Re", "must be <= 100 (explicit advection)");
@@ -178,7 +201,8 @@ std::string scene_to_toml(const Scene& s) {
     << "\n\n[time]\nintegrator = \"" << s.integrator << "\"\ndt = " << s.dt << "\nt_end = " << s.t_end
     << "\noutput_every = " << s.output_every << "\nvtk_every = " << s.vtk_every << "\ncheckpoint_every = " << s.checkpoint_every
     << "\nnewton_tol = " << s.newton_tol << "\nkrylov_rtol = " << s.krylov_rtol << "\nrefresh_every = " << s.refresh_every
-    << "\ndt_min_factor = " << s.dt_min_factor << "\n";
+    << "\ndt_min_factor = " << s.dt_min_factor << "\nvolume_correction = " << (s.volume_correction ? "true" : "false")
+    << "\nadaptive = " << (s.adaptive ? "true" : "false") << "\ntolerance = " << s.tolerance << "\ndt_max = " << s.dt_max << "\n";
   return o.str();
 }
 

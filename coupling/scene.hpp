@@ -4,6 +4,7 @@
 // impossible values are errors naming the file, line and key. Units: a = 1 (equal-volume radius),
 // shear rate 1, external viscosity 1; G = mu gammadot a / (E h) (72) sets E = 1 / (G h).
 #include <string>
+#include <vector>
 
 namespace capsflow::coupling {
 
@@ -41,6 +42,10 @@ struct Scene {
   double krylov_rtol = 1e-2;
   int refresh_every = 20;
   double dt_min_factor = 1.0 / 64;  // retries halve dt down to dt * this
+  bool volume_correction = false;   // restore the enclosed volume after each step (docs/capsules.md)
+  bool adaptive = false;            // adapt dt to the local error estimate (rk2, jfnk, preconditioned)
+  double tolerance = 1e-4;          // local error per step [a] for adaptive steps
+  double dt_max = 0.2;              // largest adaptive step
 };
 
 Scene load_scene(const std::string& path);
@@ -48,6 +53,8 @@ Scene parse_scene(const std::string& text, const std::string& source);
 std::string scene_to_toml(const Scene& s);
 // Applies "section.key=value" (TOML value syntax, e.g. time.t_end=0.5, shell.law="skalak").
 void apply_override(Scene& s, const std::string& assignment);
+// Applies several and validates once at the end (so their order does not matter).
+void apply_overrides(Scene& s, const std::vector<std::string>& assignments);
 void validate(const Scene& s);  // throws capsflow::Error naming the key
 
 }  // namespace capsflow::coupling

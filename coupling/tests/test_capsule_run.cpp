@@ -167,3 +167,48 @@ TEST_CASE("the paper's projection/ADI scheme as the flow solver runs and agrees 
   s.Re = 0;
   CHECK_THROWS_WITH_AS(validate(s), doctest::Contains("needs Re > 0"), Error);
 }
+
+TEST_CASE("adaptive steps: fewer steps than the fixed step of equal accuracy, resumed bit for bit") {
+  // reference: rk2 at a small fixed step
+  Scene ref = tiny("rk2", 0.6);
+  ref.dt = 0.0025;
+  const std::string r = tmpdir("adapt_ref");
+  run_capsule(ref, quiet(r));
+  const Points xr = checkpoint_positions(r + "/checkpoint.bin");
+  Scene s = tiny("rk2", 0.6);
+  s.adaptive = true;
+  s.tolerance = 1e-4;
+  s.dt = 0.005;  // the first step; the controller takes it from there
+  const std::string a = tmpdir("adapt_full"), b = tmpdir("adapt_split");
+  const nlohmann::json sa = run_capsule(s, quiet(a));
+  const Points xa = checkpoint_positions(a + "/checkpoint.bin");
+  const double err = (xa - xr).cwiseAbs().maxCoeff();
+  MESSAGE("adaptive rk2: " << sa["steps"] << " steps (" << sa["rejected"] << " rejected), mean dt " << sa["mean_dt"]
+                           << ", max position difference to dt = 0.0025: " << err);
+  CHECK(double(sa["mean_dt"]) > 2 * s.dt);  // the controller grew the step
+  CHECK(err < 1e-3);                        // and kept the accumulated error near the tolerance scale
+  RunOptions o = quiet(b);
+  o.stop_at = 0.25;
+  run_capsule(s, o);
+  o.stop_at = -1;
+  o.resume = true;
+  run_capsule(s, o);
+  CHECK((checkpoint_positions(b + "/checkpoint.bin") - xa).cwiseAbs().maxCoeff() == 0.0);
+  // euler has no error estimate: refused, naming the key
+  s.integrator = "euler";
+  CHECK_THROWS_WITH_AS(run_capsule(s, quiet(tmpdir("adapt_euler"))), doctest::Contains("time.adaptive"), Error);
+}
+
+TEST_CASE("volume correction holds the enclosed volume and records the leak it removed") {
+  Scene s = tiny("jfnk", 0.6);
+  const nlohmann::json plain = run_capsule(s, quiet(tmpdir("vc_off")));
+  s.volume_correction = true;
+  const nlohmann::json corr = run_capsule(s, quiet(tmpdir("vc_on")));
+  const double leak = plain["final"]["volume_change"], removed = corr["volume_corrected"];
+  MESSAGE("volume change without correction " << leak << ", with " << corr["final"]["volume_change"]
+                                              << ", leak removed " << removed);
+  CHECK(std::abs(double(corr["final"]["volume_change"])) < 1e-12);
+  CHECK(std::abs(leak) > 1e-6);                                 // there is a leak to correct at 16^3
+  CHECK(removed == doctest::Approx(leak).epsilon(0.2));         // and the correction saw about that much
+  CHECK(std::abs(double(corr["final"]["D_xz"]) - double(plain["final"]["D_xz"])) < 0.01);
+}

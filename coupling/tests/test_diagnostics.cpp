@@ -203,3 +203,18 @@ TEST_CASE("rigidly rotating ellipsoid: marker and long axis turn together, delta
     if (n == 40) CHECK(r.quality.min_angle_deg == doctest::Approx(q0).epsilon(1e-9));
   }
 }
+
+TEST_CASE("PhaseTracker: theta of a sphere is undefined and does not anchor the unwrapping") {
+  PhaseTracker t;
+  // t = 0: a sphere, theta_raw is round-off noise near -pi/2
+  PhaseTracker::Angles g = t.update(0.3, -1.45, false);
+  CHECK(g.theta == -1.45);
+  CHECK_FALSE(t.state().theta_started);
+  // the first deformed shape, inclined at 0.77 rad: taken as is, not as 0.77 - pi
+  g = t.update(0.5, 0.77, true);
+  CHECK(g.theta == doctest::Approx(0.77));
+  CHECK(t.state().theta0 == doctest::Approx(0.77));
+  CHECK(g.delta == doctest::Approx(0.2));  // (alpha - alpha0) - (theta - theta0)
+  g = t.update(0.9, 0.70, true);
+  CHECK(g.theta == doctest::Approx(0.70));
+}

@@ -51,4 +51,11 @@ TEST_CASE("command-line overrides") {
   CHECK_THROWS_WITH_AS(apply_override(s, "time.tend=1"), doctest::Contains("unknown key time.tend"), Error);
   CHECK_THROWS_WITH_AS(apply_override(s, "flow.n=4"), doctest::Contains("flow.n"), Error);
   CHECK_THROWS_AS(apply_override(s, "nonsense"), Error);
+  // several at once are validated together: the order does not matter
+  Scene p;
+  apply_overrides(p, {"flow.scheme=\"paper\"", "flow.Re=0.01", "time.adaptive=true", "time.integrator=\"rk2\""});
+  CHECK(p.scheme == "paper");
+  CHECK(p.adaptive);
+  CHECK_THROWS_WITH_AS(apply_overrides(p, {"time.adaptive=1"}), doctest::Contains("expected true or false"), Error);
+  CHECK_THROWS_WITH_AS(apply_overrides(p, {"time.integrator=\"euler\""}), doctest::Contains("time.adaptive"), Error);
 }
