@@ -1,5 +1,6 @@
 #include "coupling/scene.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -190,19 +191,27 @@ void validate(const Scene& s) {
   if (s.scheme == "paper" && s.integrator == "preconditioned") bad("time.integrator", "use jfnk with the paper's scheme");
 }
 
+namespace {
+// Shortest text that reads back to the same double (TOML: integers read back as numbers too).
+std::string num(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+}  // namespace
+
 std::string scene_to_toml(const Scene& s) {
   std::ostringstream o;
-  o.precision(17);
-  o << "# scene as run (source: " << s.source << ")\n[capsule]\nshape = \"" << s.shape << "\"\nratio = " << s.ratio
+  o << "# scene as run (source: " << s.source << ")\n[capsule]\nshape = \"" << s.shape << "\"\nratio = " << num(s.ratio)
     << "\nbase = \"" << s.base << "\"\nrefine = " << s.refine << "\nmesh_file = \"" << s.mesh_file
-    << "\"\ntheta0 = " << s.theta0 << "\n\n[shell]\nlaw = \"" << s.law << "\"\nG = " << s.G << "\nthickness = " << s.thickness
-    << "\nc11 = " << s.c11 << "\nc2_ratio = " << s.c2_ratio << "\nlayers = " << s.layers << "\nforce = \"" << s.force
-    << "\"\n\n[flow]\nlambda = " << s.lambda << "\nRe = " << s.Re << "\nscheme = \"" << s.scheme << "\"\nn = " << s.n << "\nbox = " << s.box
-    << "\n\n[time]\nintegrator = \"" << s.integrator << "\"\ndt = " << s.dt << "\nt_end = " << s.t_end
-    << "\noutput_every = " << s.output_every << "\nvtk_every = " << s.vtk_every << "\ncheckpoint_every = " << s.checkpoint_every
-    << "\nnewton_tol = " << s.newton_tol << "\nkrylov_rtol = " << s.krylov_rtol << "\nrefresh_every = " << s.refresh_every
-    << "\ndt_min_factor = " << s.dt_min_factor << "\nvolume_correction = " << (s.volume_correction ? "true" : "false")
-    << "\nadaptive = " << (s.adaptive ? "true" : "false") << "\ntolerance = " << s.tolerance << "\ndt_max = " << s.dt_max << "\n";
+    << "\"\ntheta0 = " << num(s.theta0) << "\n\n[shell]\nlaw = \"" << s.law << "\"\nG = " << num(s.G) << "\nthickness = " << num(s.thickness)
+    << "\nc11 = " << num(s.c11) << "\nc2_ratio = " << num(s.c2_ratio) << "\nlayers = " << s.layers << "\nforce = \"" << s.force
+    << "\"\n\n[flow]\nlambda = " << num(s.lambda) << "\nRe = " << num(s.Re) << "\nscheme = \"" << s.scheme << "\"\nn = " << s.n << "\nbox = " << num(s.box)
+    << "\n\n[time]\nintegrator = \"" << s.integrator << "\"\ndt = " << num(s.dt) << "\nt_end = " << num(s.t_end)
+    << "\noutput_every = " << num(s.output_every) << "\nvtk_every = " << num(s.vtk_every) << "\ncheckpoint_every = " << s.checkpoint_every
+    << "\nnewton_tol = " << num(s.newton_tol) << "\nkrylov_rtol = " << num(s.krylov_rtol) << "\nrefresh_every = " << s.refresh_every
+    << "\ndt_min_factor = " << num(s.dt_min_factor) << "\nvolume_correction = " << (s.volume_correction ? "true" : "false")
+    << "\nadaptive = " << (s.adaptive ? "true" : "false") << "\ntolerance = " << num(s.tolerance) << "\ndt_max = " << num(s.dt_max) << "\n";
   return o.str();
 }
 

@@ -28,6 +28,44 @@ def load_ref():
     return out
 
 
+def richardson(h, f):
+    """Observed order p and extrapolated limit from three (h, f) pairs, h decreasing:
+    f_i = f_inf + C h_i^p. Returns (p, f_inf) or (nan, nan) if the differences are not monotone."""
+    (h1, h2, h3), (f1, f2, f3) = h, f
+    q = (f3 - f2) / (f2 - f1) if f2 != f1 else float("nan")
+    if not (0 < q < 1):
+        return float("nan"), float("nan")
+
+    def g(p):
+        return (h3 ** p - h2 ** p) / (h2 ** p - h1 ** p) - q
+
+    lo, hi = 0.05, 8.0
+    if g(lo) * g(hi) > 0:
+        return float("nan"), float("nan")
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if g(lo) * g(mid) <= 0:
+            hi = mid
+        else:
+            lo = mid
+    p = 0.5 * (lo + hi)
+    C = (f3 - f2) / (h3 ** p - h2 ** p)
+    return p, f3 - C * h3 ** p
+
+
+def refinement(table, G, box=10.0):
+    pts = sorted([t for t in table if abs(t["G"] - G) < 1e-12], key=lambda t: t["grid"])
+    out = {"G": G, "grids": [t["grid"] for t in pts], "nodes": [t["nodes"] for t in pts],
+           "h": [box / t["grid"] for t in pts], "D": [t["D"] for t in pts], "theta_over_pi": [t["theta_over_pi"] for t in pts]}
+    if len(pts) >= 3:
+        f3 = pts[-3:]
+        h = [box / t["grid"] for t in f3]
+        out["observed_order_D"], out["extrapolated_D"] = richardson(h, [t["D"] for t in f3])
+        out["observed_order_theta"], out["extrapolated_theta_over_pi"] = richardson(h, [t["theta_over_pi"] for t in f3])
+        out["fit_grids"] = [t["grid"] for t in f3]
+    return out
+
+
 def main(d):
     ref = load_ref()
     runs = []
@@ -47,9 +85,12 @@ def main(d):
                       "D_RP1998": r.get("D_RP1998"), "D_DB2008": r.get("D_DB2008"), "D_linear": 25 * s["G"] / 4,
                       "distance_to_published_band": dist, "within_0.01": dist <= 0.01,
                       "max_abs_volume_change": s["max_abs_volume_change"], "wall_seconds": s["cost"]["wall_seconds"],
-                      "fluid_solves_per_step": s["cost"]["fluid_solves_per_step"]})
+                      "fluid_solves_per_step": s["cost"]["fluid_solves_per_step"], "integrator": s["integrator"],
+                      "adaptive": s.get("adaptive", False), "t_end": s["t"]})
+    table.sort(key=lambda t: (t["G"], t["grid"]))
+    refs = [refinement(table, G) for G in (0.0125, 0.2)]
     with open(os.path.join(d, "sphere_validation.json"), "w") as f:
-        json.dump(table, f, indent=2)
+        json.dump({"runs": table, "refinement": refs}, f, indent=2)
     with open(os.path.join(d, "sphere_validation.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(table[0].keys()) if table else ["G"])
         w.writeheader()
@@ -59,7 +100,12 @@ def main(d):
         print(f'{t["G"]:7.4f} {t["grid"]:5d} {t["nodes"]:6d} {t["D"]:7.4f} {t["D_RP1998"] or float("nan"):6.3f} '
               f'{t["D_DB2008"] or float("nan"):6.3f} {t["distance_to_published_band"]:6.3f} {t["theta_over_pi"]:8.4f} '
               f'{t["max_abs_volume_change"]:8.2e} {t["wall_seconds"]:7.1f}')
-    fig, ax = plt.subplots(2, 2, figsize=(11, 8))
+    for r in refs:
+        if "observed_order_D" in r:
+            print(f'refinement at G = {r["G"]}: grids {r["fit_grids"]}: observed order of D {r["observed_order_D"]:.2f}, '
+                  f'extrapolated D = {r["extrapolated_D"]:.4f}; theta/pi order {r["observed_order_theta"]:.2f}, '
+                  f'extrapolated {r["extrapolated_theta_over_pi"]:.4f}')
+    fig, ax = plt.subplots(2, 3, figsize=(16, 8))
     Gs = sorted(ref)
     ax[0, 0].plot(Gs, [ref[g].get("D_RP1998", float("nan")) for g in Gs], "rs--", label="Ramanujan & Pozrikidis 1998")
     ax[0, 0].plot(Gs, [ref[g].get("D_DB2008", float("nan")) for g in Gs], "g^-.", label="Doddi & Bagchi 2008")
@@ -67,8 +113,9 @@ def main(d):
     grids = sorted({t["grid"] for t in table})
     for n in grids:
         pts = sorted([t for t in table if t["grid"] == n], key=lambda t: t["G"])
-        ax[0, 0].plot([t["G"] for t in pts], [t["D"] for t in pts], "o-", mfc="none", label=f"capsflow {n}$^3$")
-        ax[0, 1].plot([t["G"] for t in pts], [t["theta_over_pi"] for t in pts], "o-", mfc="none", label=f"capsflow {n}$^3$")
+        style = "o-" if len(pts) >= 3 else "o"  # a line only through a full sweep in G
+        ax[0, 0].plot([t["G"] for t in pts], [t["D"] for t in pts], style, mfc="none", label=f"capsflow {n}$^3$")
+        ax[0, 1].plot([t["G"] for t in pts], [t["theta_over_pi"] for t in pts], style, mfc="none", label=f"capsflow {n}$^3$")
     ax[0, 0].set_ylim(0, 0.7)
     ax[0, 0].set_xlabel("G (= Ca of Pozrikidis)")
     ax[0, 0].set_ylabel("steady $D_{xz}$")
@@ -91,6 +138,18 @@ def main(d):
     ax[1, 1].set_xlabel(r"$\dot\gamma t$")
     ax[1, 1].set_ylabel(r"$\theta/\pi$")
     ax[1, 1].set_ylim(0, 0.3)
+    for r, a in zip(refs, (ax[0, 2], ax[1, 2])):
+        a.plot(r["h"], r["D"], "o-", label="capsflow")
+        if "extrapolated_D" in r and math.isfinite(r["extrapolated_D"]):
+            a.plot([0], [r["extrapolated_D"]], "k*", ms=10,
+                   label=f'extrapolated {r["extrapolated_D"]:.4f} (order {r["observed_order_D"]:.2f})')
+        for k, (name, st) in {"D_RP1998": ("R&P", "r--"), "D_DB2008": ("D&B", "g-."), "D_linear": ("25G/4", "k:")}.items():
+            if k in ref.get(r["G"], {}) and (k != "D_linear" or r["G"] < 0.05):
+                a.axhline(ref[r["G"]][k], color=st[0], ls=st[1:], label=name)
+        a.set_xlim(left=0)
+        a.set_title(f'D against grid spacing h/a, G = {r["G"]}')
+        a.set_xlabel("h / a")
+        a.set_ylabel("steady $D_{xz}$")
     for a in ax.flat:
         a.grid(True, alpha=0.3)
         a.legend(fontsize=7)
