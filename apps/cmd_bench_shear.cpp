@@ -97,6 +97,7 @@ void cost_table(const Args& a, const coupling::Scene& base, nlohmann::json& out)
   // reference: the same grid and mesh, Stokes, explicit midpoint at dt/8 (time error ~1e-6 in D)
   coupling::Scene rs = base;
   rs.integrator = "rk2";
+  rs.adaptive = false;
   rs.dt = base.dt / 8;
   rs.output_every = std::max(base.output_every, rs.dt);
   const nlohmann::json ref = run_one(rs, a.out + "/reference");
@@ -171,6 +172,7 @@ void run(const Args& a) {
           coupling::Scene s = base;
           s.G = G;
           s.integrator = k;
+          s.adaptive = false;  // the fixed step is what is tested
           s.dt = dt;
           s.t_end = std::max(a.dt_search_t, 40 * dt);  // at least 40 steps: time for an instability to grow
           s.output_every = std::max(dt, base.output_every);

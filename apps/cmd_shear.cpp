@@ -46,8 +46,8 @@ void run(const Args& a) {
   std::signal(SIGINT, on_sigint);
   if (!a.quiet)
     std::cerr << "capsflow shear: " << scene.source << " -> " << a.out << " (" << scene.shape << ", " << scene.law
-              << ", G = " << scene.G << ", grid " << scene.n << "^3, " << scene.integrator << ", dt = " << scene.dt
-              << ", t_end = " << scene.t_end << ")\n";
+              << ", G = " << scene.G << ", grid " << scene.n << "^3, " << scene.integrator
+              << (scene.adaptive ? ", adaptive from dt = " : ", dt = ") << scene.dt << ", t_end = " << scene.t_end << ")\n";
   const nlohmann::json s = coupling::run_capsule(scene, o);
   std::signal(SIGINT, SIG_DFL);
   if (!a.no_plot) verification::run_plot("plot_shear.py", "'" + a.out + "'");
@@ -57,7 +57,11 @@ void run(const Args& a) {
     std::cout << "steady D_xz = " << s["steady"]["D_xz"] << ", theta/pi = " << double(s["steady"]["theta"]) / M_PI
               << ", max |dV/V| = " << s["max_abs_volume_change"] << "\n"
               << "cost: " << s["cost"]["wall_seconds"] << " s, " << s["steps"] << " steps, "
-              << s["cost"]["fluid_solves_per_step"] << " fluid solves/step\n"
+              << s["cost"]["fluid_solves_per_step"] << " fluid solves/step";
+    if (s["adaptive"]) std::cout << ", mean dt " << s["mean_dt"] << ", " << s["rejected"] << " steps rejected";
+    if (s["retries"] != 0) std::cout << ", " << s["retries"] << " retries after failures";
+    if (s["volume_correction"]) std::cout << "; volume correction removed " << s["volume_corrected"] << " (relative)";
+    std::cout << "\n"
               << "results: " << a.out << "/{timeseries.csv,summary.json,capsule.pvd,shear.png}\n";
   }
 }

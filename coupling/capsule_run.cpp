@@ -185,7 +185,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   std::vector<std::string> rows;  // timeseries lines (rewritten atomically at each output)
   const std::string header =
       "t,D_xz,theta,alpha,delta,volume_change,area_change,centroid_drift,newton,krylov,fluid_solves,dt,wall_seconds,"
-      "volume_corrected";
+      "volume_corrected,residual,error_estimate";
   meshes::PvdCollection pvd((dir / "capsule.pvd").string(), opt.resume);
   if (opt.resume) {
     st = read_checkpoint(ckpt_path, &flow);
@@ -204,7 +204,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   Timer wall;
   const double wall0 = st.wall;
   long step_newton = 0, step_krylov = 0, step_solves = 0;
-  double last_residual = 0;
+  double last_residual = 0, last_error = -1;
 
   auto output = [&](bool vtk) {
     const CapsuleReport r = diag.measure(st.x, false);
@@ -213,7 +213,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     o << std::setprecision(10) << st.t << ',' << r.D_xz << ',' << a.theta << ',' << a.alpha << ',' << a.delta << ','
       << r.volume_change << ',' << r.area_change << ',' << r.centroid_drift.norm() << ',' << step_newton << ','
       << step_krylov << ',' << step_solves << ',' << st.dt << ',' << wall0 + wall.seconds() << ','
-      << st.volume_corrected;
+      << st.volume_corrected << ',' << last_residual << ',' << last_error;
     rows.push_back(o.str());
     write_atomic((dir / "timeseries.csv").string(), [&](std::ostream& os) {
       os << header << '\n';
@@ -304,6 +304,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     step_krylov = rep.krylov;
     step_solves = rep.fluid_solves;
     last_residual = rep.residual;
+    last_error = rep.error;
     if (scene.adaptive) {
       // error control: dt_new = dt (tol / err)^(1/2) (the estimates are O(dt^2)), with a safety
       // factor and at most 2x growth; a step cut short to land on an output time keeps the old dt

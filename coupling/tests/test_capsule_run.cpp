@@ -39,6 +39,17 @@ RunOptions quiet(const std::string& dir) {
   o.plots = false;
   return o;
 }
+// Runs the scene into dir stopping at t_stop (with a checkpoint), resumes to the end, and returns
+// the final positions.
+Points run_split(const Scene& s, const std::string& dir, double t_stop) {
+  RunOptions o = quiet(dir);
+  o.stop_at = t_stop;
+  run_capsule(s, o);
+  o.stop_at = -1;
+  o.resume = true;
+  run_capsule(s, o);
+  return checkpoint_positions(dir + "/checkpoint.bin");
+}
 }  // namespace
 
 TEST_CASE("integrators agree: explicit to first/second order, JFNK and preconditioned to the Newton tolerance") {
@@ -68,13 +79,8 @@ TEST_CASE("integrators agree: explicit to first/second order, JFNK and precondit
 TEST_CASE("a resumed run continues bit for bit") {
   const std::string a = tmpdir("resume_full"), b = tmpdir("resume_split");
   run_capsule(tiny("preconditioned", 0.3), quiet(a));
-  RunOptions o = quiet(b);
-  o.stop_at = 0.14;
-  run_capsule(tiny("preconditioned", 0.3), o);
-  o.stop_at = -1;
-  o.resume = true;
-  run_capsule(tiny("preconditioned", 0.3), o);
-  const Points xa = checkpoint_positions(a + "/checkpoint.bin"), xb = checkpoint_positions(b + "/checkpoint.bin");
+  const Points xb = run_split(tiny("preconditioned", 0.3), b, 0.14);
+  const Points xa = checkpoint_positions(a + "/checkpoint.bin");
   REQUIRE(xa.rows() == xb.rows());
   CHECK((xa - xb).cwiseAbs().maxCoeff() == 0.0);
   // the time series has one row per output time, none duplicated by the restart
@@ -146,13 +152,7 @@ TEST_CASE("finite Reynolds number: Re = 0.01 matches Stokes; Re = 1 resumes bit 
   s.Re = 1.0;
   const std::string a = tmpdir("re1_full"), b = tmpdir("re1_split");
   run_capsule(s, quiet(a));
-  RunOptions o = quiet(b);
-  o.stop_at = 0.14;
-  run_capsule(s, o);
-  o.stop_at = -1;
-  o.resume = true;
-  run_capsule(s, o);
-  CHECK((checkpoint_positions(a + "/checkpoint.bin") - checkpoint_positions(b + "/checkpoint.bin")).cwiseAbs().maxCoeff() == 0.0);
+  CHECK((checkpoint_positions(a + "/checkpoint.bin") - run_split(s, b, 0.14)).cwiseAbs().maxCoeff() == 0.0);
 }
 
 TEST_CASE("the paper's projection/ADI scheme as the flow solver runs and agrees with the fast path") {
@@ -187,13 +187,7 @@ TEST_CASE("adaptive steps: fewer steps than the fixed step of equal accuracy, re
                            << ", max position difference to dt = 0.0025: " << err);
   CHECK(double(sa["mean_dt"]) > 2 * s.dt);  // the controller grew the step
   CHECK(err < 1e-3);                        // and kept the accumulated error near the tolerance scale
-  RunOptions o = quiet(b);
-  o.stop_at = 0.25;
-  run_capsule(s, o);
-  o.stop_at = -1;
-  o.resume = true;
-  run_capsule(s, o);
-  CHECK((checkpoint_positions(b + "/checkpoint.bin") - xa).cwiseAbs().maxCoeff() == 0.0);
+  CHECK((run_split(s, b, 0.25) - xa).cwiseAbs().maxCoeff() == 0.0);
   // euler has no error estimate: refused, naming the key
   s.integrator = "euler";
   CHECK_THROWS_WITH_AS(run_capsule(s, quiet(tmpdir("adapt_euler"))), doctest::Contains("time.adaptive"), Error);
