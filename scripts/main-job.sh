@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: builds capsflow (installing what is missing) and runs the default capsule case —
-# a neo-Hookean spherical capsule in simple shear, lambda = 1, Stokes flow, G = 0.1, on a 32^3 grid
-# with 642 shell nodes to t = 10 (about 10 s on 2 cores). Results in ${OUT:-out/main}:
+# a neo-Hookean spherical capsule in simple shear, lambda = 1, Stokes flow, G = 0.1, on a 64^3 grid
+# with 2562 shell nodes (the scene's 32^3 / 642 raised to the validated resolution, docs/capsules.md)
+# to t = 10 with the adaptive explicit midpoint rule (about 10 s). Results in ${OUT:-out/main}:
 # timeseries.csv, summary.json, snapshots + capsule.pvd (ParaView), shear.png (D and theta vs time
 # with the published values), checkpoint.bin.
 set -euo pipefail
@@ -9,5 +10,5 @@ cd "$(dirname "$0")/.."
 bash scripts/bootstrap.sh
 BUILD_DIR=${BUILD_DIR:-build}
 OUT=${OUT:-out/main}
-"$BUILD_DIR"/apps/capsflow shear apps/scenes/sphere_nh_G0.1.toml --out "$OUT"
+"$BUILD_DIR"/apps/capsflow shear apps/scenes/sphere_nh_G0.1.toml --set flow.n=64 --set capsule.refine=3 --out "$OUT"
 echo "main job: results in $OUT (shear.png, timeseries.csv, summary.json, capsule.pvd)"
