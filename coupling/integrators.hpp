@@ -22,7 +22,7 @@ IntegratorKind parse_integrator(const std::string& s);  // euler | rk2 | jfnk | 
 std::string to_string(IntegratorKind k);
 
 struct IntegratorOptions {
-  IntegratorKind kind = IntegratorKind::Preconditioned;
+  IntegratorKind kind = IntegratorKind::JFNK;  // as the scenes' default (docs/capsules.md)
   double newton_tol = 1e-7;   // ||g||_inf (a length, in units of a) at convergence
   int max_newton = 15;
   double krylov_rtol = 1e-2;  // inexact Newton forcing term (JFNK and preconditioned)
