@@ -40,7 +40,9 @@ def main(d):
     fig, ax = plt.subplots(2, 2, figsize=(11, 7.5))
     label = f'{s["shape"]}, {s["law"]}, G = {s["G"]:g} (= Ca of Pozrikidis), $\\lambda$ = {s["lambda"]:g}, grid {s["grid"]}$^3$, {s["nodes"]} nodes'
     ax[0, 0].plot(t, col("D_xz"), "b-", label="capsflow")
-    ax[0, 1].plot(t, [v / math.pi for v in col("theta")], "b-", label="capsflow")
+    # theta of the initial sphere is undefined: drawn from the first deformed output on
+    th = [(ti, v / math.pi) for ti, v, D in zip(t, col("theta"), col("D_xz")) if D > 1e-9]
+    ax[0, 1].plot([p[0] for p in th], [p[1] for p in th], "b-", label="capsflow")
     if s["shape"] == "sphere" and s["law"] == "neo-hookean" and abs(s["lambda"] - 1) < 1e-12:
         ref = reference_for(s["G"])
         styles = {"D_RP1998": ("r--", "Ramanujan & Pozrikidis 1998"), "D_DB2008": ("g-.", "Doddi & Bagchi 2008")}
@@ -54,9 +56,16 @@ def main(d):
     ax[1, 0].plot(t, [100 * v for v in col("volume_change")], label="volume")
     ax[1, 0].plot(t, [100 * v for v in col("area_change")], label="area")
     ax[1, 0].set_ylabel("change [%]")
-    ax[1, 1].plot(t, col("fluid_solves"), ".", ms=3, label="fluid solves / step")
-    ax[1, 1].plot(t, col("newton"), ".", ms=3, label="Newton iterations / step")
+    ax[1, 1].plot(t[1:], col("fluid_solves")[1:], ".", ms=3, label="fluid solves / step")
+    if max(col("newton")) > 0:
+        ax[1, 1].plot(t[1:], col("newton")[1:], ".", ms=3, label="Newton iterations / step")
     ax[1, 1].set_ylabel("per step")
+    ax[1, 1].set_ylim(bottom=0)
+    dt_ax = ax[1, 1].twinx()  # the step size (adaptive runs change it)
+    dt_ax.plot(t[1:], col("dt")[1:], "k-", lw=0.8, label="dt (right axis)")
+    dt_ax.set_ylabel("dt")
+    dt_ax.set_ylim(bottom=0)
+    dt_ax.legend(fontsize=7, loc="lower right")
     for a in ax.flat:
         a.set_xlabel(r"$\dot\gamma t$")
         a.grid(True, alpha=0.3)
