@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Viscosity-ratio study of the spherical neo-Hookean capsule (paper Figs. 5-6): steady D and theta
 against G for lambda = 0.2, 1, 5 on one resolution. Usage: plot_lambda.py RESULTS_DIR [GRID]
-(reads lambda*_g*_nGRID/ and g*_nGRID/ summaries; writes lambda_study.{csv,png})."""
+(reads lambda*_g*_nGRID/ and g*_nGRID/ summaries; writes lambda_study.{csv,json,png})."""
 import csv
 import glob
 import json
@@ -39,6 +39,8 @@ def main(d, grid="32"):
         w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
         w.writeheader()
         w.writerows(rows)
+    with open(os.path.join(d, "lambda_study.json"), "w") as f:
+        json.dump([{k: v for k, v in r.items() if not k.startswith("_")} for r in rows], f, indent=2)
     print(f'{"lambda":>7} {"G":>7} {"D":>7} {"theta/pi":>9} {"t":>5} {"dD/dt":>9} {"|dV/V|":>8} {"s":>7}')
     for r in rows:
         print(f'{r["lambda"]:7.2f} {r["G"]:7.4f} {r["D"]:7.4f} {r["theta_over_pi"]:9.4f} {r["t"]:5.1f} {r["D_drift_per_time"]:9.1e} '
