@@ -187,7 +187,7 @@ void run(const Args& a) {
   if (a.json) std::cout << out.dump(2) << "\n";
 }
 
-const RegisterCommand reg("bench shear", "cost per integrator and largest stable dt of a capsule run", [](CLI::App& sub) {
+const RegisterCommand reg("bench shear", "cost against accuracy per integrator and fluid scheme, and the largest stable dt, of a capsule run", [](CLI::App& sub) {
   auto a = std::make_shared<Args>();
   sub.add_option("--scene", a->scene, "scene file")->capture_default_str();
   sub.add_option("--set", a->overrides, "override a scene key: section.key=value");
