@@ -280,6 +280,11 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
       }
       if (smaller < scene.dt * scene.dt_min_factor - 1e-15) {
         checkpoint();
+        if (rep.converged)  // only the error control failed
+          throw Error("time.tolerance = " + std::to_string(scene.tolerance) + " cannot be met at t = " +
+                      std::to_string(st.t) + ": error estimate " + std::to_string(rep.error) + " with dt = " +
+                      std::to_string(dt) + " (smallest allowed: time.dt * time.dt_min_factor); last good state in " +
+                      ckpt_path);
         throw Error("the run went unstable at t = " + std::to_string(st.t) + " (" + rep.message +
                     ") even with dt = " + std::to_string(dt) + "; last good state in " + ckpt_path);
       }

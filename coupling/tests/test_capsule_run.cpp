@@ -188,6 +188,11 @@ TEST_CASE("adaptive steps: fewer steps than the fixed step of equal accuracy, re
   CHECK(double(sa["mean_dt"]) > 2 * s.dt);  // the controller grew the step
   CHECK(err < 1e-3);                        // and kept the accumulated error near the tolerance scale
   CHECK((run_split(s, b, 0.25) - xa).cwiseAbs().maxCoeff() == 0.0);
+  // an impossible tolerance stops the run with a message naming it (and a checkpoint)
+  Scene strict = s;
+  strict.tolerance = 1e-14;
+  strict.dt_min_factor = 0.25;
+  CHECK_THROWS_WITH_AS(run_capsule(strict, quiet(tmpdir("adapt_strict"))), doctest::Contains("time.tolerance"), Error);
   // euler has no error estimate: refused, naming the key
   s.integrator = "euler";
   CHECK_THROWS_WITH_AS(run_capsule(s, quiet(tmpdir("adapt_euler"))), doctest::Contains("time.adaptive"), Error);
