@@ -89,7 +89,7 @@ nlohmann::json measure(const coupling::Scene& base, const Config& c, const Args&
 void print_row(const std::string& name, const nlohmann::json& m) {
   std::cout << "  " << std::left << std::setw(34) << name << std::right << std::fixed << std::setprecision(2)
             << std::setw(9) << double(m["wall_seconds"]) << std::setw(9) << double(m["fluid_solves_per_step"])
-            << std::setw(9) << double(m["mean_dt"]) * 1 << std::setprecision(4) << std::setw(9) << double(m["final_D"])
+            << std::setw(9) << double(m["mean_dt"]) << std::setprecision(4) << std::setw(9) << double(m["final_D"])
             << std::scientific << std::setprecision(1) << std::setw(10) << double(m["D_error"]) << std::defaultfloat << "\n";
 }
 

@@ -83,34 +83,29 @@ struct Checkpoint {
   long rejected = 0;            // adaptive steps rejected for their error estimate
 };
 
-template <class T>
-void put(std::ostream& o, const T& v) { o.write(reinterpret_cast<const char*>(&v), sizeof(T)); }
-template <class T>
-void take(std::istream& i, T& v) { i.read(reinterpret_cast<char*>(&v), sizeof(T)); }
-void put_points(std::ostream& o, const Points& p) {
-  put(o, static_cast<long>(p.rows()));
-  o.write(reinterpret_cast<const char*>(p.data()), static_cast<std::streamsize>(sizeof(double) * p.size()));
+// One field list for writing and reading (the same order both ways, by construction).
+template <class C, class Scalar, class Pts>
+void checkpoint_fields(C& c, Scalar&& f, Pts&& fp) {
+  f(c.step); f(c.t); f(c.dt); f(c.dt_prev); f(c.good_steps);
+  fp(c.x); fp(c.x_prev);
+  f(c.phase.started); f(c.phase.theta_started); f(c.phase.alpha0); f(c.phase.theta0); f(c.phase.alpha); f(c.phase.theta);
+  f(c.integ.m0); f(c.integ.last_dt); f(c.integ.steps_since_refresh);
+  f(c.integ.last_krylov_per_newton); f(c.integ.base_krylov_per_newton); f(c.integ.has_factor);
+  fp(c.integ.x_factor);
+  f(c.fluid_solves); f(c.newton); f(c.krylov); f(c.retries); f(c.wall);
+  f(c.next_output); f(c.next_vtk); f(c.volume_corrected); f(c.rejected);
 }
-void take_points(std::istream& i, Points& p) {
-  long n = 0;
-  take(i, n);
-  if (n < 0 || n > 100000000) throw Error("checkpoint: corrupt point count");
-  p.resize(n, 3);
-  i.read(reinterpret_cast<char*>(p.data()), static_cast<std::streamsize>(sizeof(double) * p.size()));
-}
+
 const char kMagic[9] = "CAPSCKP2";
 
 void write_checkpoint(const std::string& path, const Checkpoint& c, const FlowSolver& flow) {
   write_atomic(path, [&](std::ostream& o) {
     o.write(kMagic, 8);
-    put(o, c.step); put(o, c.t); put(o, c.dt); put(o, c.dt_prev); put(o, c.good_steps);
-    put_points(o, c.x); put_points(o, c.x_prev);
-    put(o, c.phase.started); put(o, c.phase.theta_started); put(o, c.phase.alpha0); put(o, c.phase.theta0); put(o, c.phase.alpha); put(o, c.phase.theta);
-    put(o, c.integ.m0); put(o, c.integ.last_dt); put(o, c.integ.steps_since_refresh);
-    put(o, c.integ.last_krylov_per_newton); put(o, c.integ.base_krylov_per_newton); put(o, c.integ.has_factor);
-    put_points(o, c.integ.x_factor);
-    put(o, c.fluid_solves); put(o, c.newton); put(o, c.krylov); put(o, c.retries); put(o, c.wall);
-    put(o, c.next_output); put(o, c.next_vtk); put(o, c.volume_corrected); put(o, c.rejected);
+    const auto put = [&](const auto& v) { o.write(reinterpret_cast<const char*>(&v), sizeof v); };
+    checkpoint_fields(c, put, [&](const Points& p) {
+      put(static_cast<long>(p.rows()));
+      o.write(reinterpret_cast<const char*>(p.data()), static_cast<std::streamsize>(sizeof(double) * p.size()));
+    });
     flow.save_state(o);
   });
 }
@@ -122,14 +117,14 @@ Checkpoint read_checkpoint(const std::string& path, FlowSolver* flow = nullptr) 
   i.read(magic, 8);
   if (!i || std::string(magic, 8) != std::string(kMagic, 8)) throw Error(path, 0, "not a capsflow checkpoint");
   Checkpoint c;
-  take(i, c.step); take(i, c.t); take(i, c.dt); take(i, c.dt_prev); take(i, c.good_steps);
-  take_points(i, c.x); take_points(i, c.x_prev);
-  take(i, c.phase.started); take(i, c.phase.theta_started); take(i, c.phase.alpha0); take(i, c.phase.theta0); take(i, c.phase.alpha); take(i, c.phase.theta);
-  take(i, c.integ.m0); take(i, c.integ.last_dt); take(i, c.integ.steps_since_refresh);
-  take(i, c.integ.last_krylov_per_newton); take(i, c.integ.base_krylov_per_newton); take(i, c.integ.has_factor);
-  take_points(i, c.integ.x_factor);
-  take(i, c.fluid_solves); take(i, c.newton); take(i, c.krylov); take(i, c.retries); take(i, c.wall);
-  take(i, c.next_output); take(i, c.next_vtk); take(i, c.volume_corrected); take(i, c.rejected);
+  const auto take = [&](auto& v) { i.read(reinterpret_cast<char*>(&v), sizeof v); };
+  checkpoint_fields(c, take, [&](Points& p) {
+    long n = 0;
+    take(n);
+    if (n < 0 || n > 100000000) throw Error(path, 0, "corrupt checkpoint (point count)");
+    p.resize(n, 3);
+    i.read(reinterpret_cast<char*>(p.data()), static_cast<std::streamsize>(sizeof(double) * p.size()));
+  });
   if (!i) throw Error(path, 0, "truncated checkpoint");
   if (flow) flow->load_state(i);
   return c;
@@ -176,7 +171,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   Integrator integ(sys, io);
   const CapsuleDiagnostics diag(mesh);
   std::unique_ptr<VolumeCorrection> vcorr;
-  if (scene.volume_correction) vcorr = std::make_unique<VolumeCorrection>(mesh, shell::EnclosedVolume(mesh).volume(mesh.x));
+  if (scene.volume_correction) vcorr = std::make_unique<VolumeCorrection>(mesh);  // V0 = the initial volume
 
   Checkpoint st;
   st.x = mesh.x;
@@ -251,6 +246,9 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   const double eps_t = 1e-9 * scene.dt;
   const bool tty = isatty(fileno(stderr));
   long last_tenth = -1;
+  const auto too_inaccurate = [&](const StepReport& r) { return scene.adaptive && r.converged && r.error > scene.tolerance; };
+  // error control: dt_new = dt * 0.9 (tol / err)^(1/2) (the estimates are O(dt^2)), within [0.2, 2] x dt
+  const auto step_factor = [&](double err) { return err > 0 ? std::clamp(0.9 * std::sqrt(scene.tolerance / err), 0.2, 2.0) : 2.0; };
   while (st.t < t_stop - eps_t) {
     if (g_stop) {
       checkpoint();
@@ -265,12 +263,11 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     Points x_prev = st.x - (dt / st.dt_prev) * (st.x - st.x_prev);
     Points x = st.x;
     StepReport rep = integ.step(x, x_prev, dt);
-    const auto too_inaccurate = [&](const StepReport& r) { return scene.adaptive && r.converged && r.error > scene.tolerance; };
     while (!rep.converged || too_inaccurate(rep)) {
       double smaller;
       if (rep.converged) {  // adaptive: the error estimate exceeds the tolerance
         ++st.rejected;
-        smaller = dt * std::max(0.2, 0.9 * std::sqrt(scene.tolerance / rep.error));
+        smaller = dt * step_factor(rep.error);
         rep.message = "error estimate " + std::to_string(rep.error) + " above time.tolerance";
       } else {
         ++st.retries;
@@ -311,10 +308,9 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     last_residual = rep.residual;
     last_error = rep.error;
     if (scene.adaptive) {
-      // error control: dt_new = dt (tol / err)^(1/2) (the estimates are O(dt^2)), with a safety
-      // factor and at most 2x growth; a step cut short to land on an output time keeps the old dt
+      // a step cut short to land on an output time does not shrink the controller's step
       if (rep.error >= 0) {
-        const double f = rep.error > 0 ? std::clamp(0.9 * std::sqrt(scene.tolerance / rep.error), 0.2, 2.0) : 2.0;
+        const double f = step_factor(rep.error);
         const bool clipped = dt < st.dt * (1 - 1e-9);
         if (!(clipped && f >= 1)) st.dt = std::clamp(dt * f, scene.dt * scene.dt_min_factor, scene.dt_max);
       }

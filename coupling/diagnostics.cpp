@@ -53,19 +53,6 @@ PhaseTracker::Angles PhaseTracker::update(double alpha_raw, double theta_raw, bo
   return {s_.alpha, s_.theta, s_.alpha - s_.theta - (s_.alpha0 - s_.theta0)};
 }
 
-MeshQuality mesh_quality(const meshes::SurfaceMesh& m) {
-  const meshes::MeshReport r = meshes::inspect_mesh(m);
-  MeshQuality q;
-  q.min_angle_deg = r.min_angle_deg;
-  q.max_angle_deg = r.max_angle_deg;
-  q.max_aspect_ratio = r.max_aspect_ratio;
-  q.edge_length_ratio = r.edge_length_ratio;
-  q.min_jacobian_ratio = r.min_jacobian_ratio;
-  q.degenerate_elements = r.degenerate_elements;
-  q.inverted_elements = r.inverted_elements;
-  return q;
-}
-
 CapsuleDiagnostics::CapsuleDiagnostics(const meshes::SurfaceMesh& reference, int marker_node) : mesh_(reference) {
   if (mesh_.num_nodes() == 0) throw Error("CapsuleDiagnostics: empty mesh");
   const meshes::MassProperties p = meshes::mass_properties(mesh_);
@@ -107,7 +94,7 @@ CapsuleReport CapsuleDiagnostics::measure(const Points& x, bool quality) const {
   r.alpha = tank_treading_angle(x.row(marker_).transpose(), p.centroid);
   if (quality) {
     r.has_quality = true;
-    r.quality = mesh_quality(m);
+    r.quality = meshes::inspect_mesh(m);
   }
   return r;
 }

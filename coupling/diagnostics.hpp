@@ -11,6 +11,7 @@
 // they lie exactly in it, as in Ramanujan & Pozrikidis 1998), theta is the direction of L's axis.
 #include <Eigen/Core>
 
+#include "meshes/checks.hpp"
 #include "meshes/surface_mesh.hpp"
 
 namespace capsflow::coupling {
@@ -62,14 +63,6 @@ private:
 };
 
 // Quality of the vertex triangles and of the quadratic map (from meshes::inspect_mesh).
-struct MeshQuality {
-  double min_angle_deg = 0, max_angle_deg = 0;
-  double max_aspect_ratio = 0;   // 1 = equilateral
-  double edge_length_ratio = 0;  // longest / shortest edge
-  double min_jacobian_ratio = 0;
-  int degenerate_elements = 0, inverted_elements = 0;
-};
-MeshQuality mesh_quality(const meshes::SurfaceMesh& m);
 
 struct CapsuleReport {
   double volume = 0, area = 0;
@@ -79,7 +72,7 @@ struct CapsuleReport {
   double D_xz = 0, theta = 0;  // = ellipsoid.D_xz, ellipsoid.theta (theta raw, not unwrapped)
   double alpha = 0;            // raw tank-treading angle of the marker node
   bool has_quality = false;
-  MeshQuality quality;
+  meshes::MeshReport quality;  // meshes::inspect_mesh of the deformed surface
 };
 
 class CapsuleDiagnostics {

@@ -55,13 +55,13 @@ StepReport Integrator::step(Points& x, const Points& x_prev, double dt) {
 StepReport Integrator::explicit_step(Points& x, double dt) {
   StepReport rep;
   const long s0 = sys_.fluid_solves();
-  Points U;
-  sys_.marker_velocity(x, dt, U);
+  Points U0, U;
+  sys_.marker_velocity(x, dt, U0);
   if (opt_.kind == IntegratorKind::RK2) {
-    const Points U0 = U;
-    const Points xh = x + 0.5 * dt * U;
-    sys_.marker_velocity(xh, dt, U);
+    sys_.marker_velocity(x + 0.5 * dt * U0, dt, U);
     rep.error = dt * inf_norm(U - U0);  // x_rk2 - x_euler
+  } else {
+    U.swap(U0);
   }
   if (!U.allFinite()) {
     rep.converged = false;

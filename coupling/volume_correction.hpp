@@ -15,6 +15,7 @@ using meshes::Points;
 class VolumeCorrection {
 public:
   VolumeCorrection(const meshes::SurfaceMesh& mesh, double V0);
+  explicit VolumeCorrection(const meshes::SurfaceMesh& mesh);  // V0 = the volume of mesh.x
   // Corrects x in place; returns the relative volume error (V - V0)/V0 found before correcting.
   double apply(Points& x) const;
   double target() const { return V0_; }

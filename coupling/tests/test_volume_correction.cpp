@@ -51,6 +51,7 @@ TEST_CASE("volume correction leaves an exact capsule alone and commutes with tra
   const meshes::SurfaceMesh ref = meshes::make_sphere(meshes::SphereBase::Icosahedron, 2);
   const double V0 = shell::EnclosedVolume(ref).volume(ref.x);
   const VolumeCorrection vc(ref, V0);
+  CHECK(VolumeCorrection(ref).target() == V0);  // the reference mesh's own volume by default
   Points x = ref.x;
   CHECK(std::abs(vc.apply(x)) < 1e-14);
   CHECK((x - ref.x).cwiseAbs().maxCoeff() == 0.0);
