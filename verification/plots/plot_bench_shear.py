@@ -13,6 +13,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from plot_common import save_atomic  # noqa: E402
+
 
 def main(path, out=None):
     with open(path) as f:
@@ -47,8 +49,7 @@ def main(path, out=None):
     ax.legend(fontsize=8, loc="lower left")
     fig.tight_layout()
     out = out or os.path.splitext(path)[0] + ".png"
-    fig.savefig(out + ".tmp.png", dpi=100)
-    os.replace(out + ".tmp.png", out)
+    save_atomic(fig, out)
     print(out)
 
 

@@ -10,6 +10,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from plot_common import save_atomic  # noqa: E402
+
 
 def main(d):
     with open(os.path.join(d, "bending.json")) as f:
@@ -37,8 +39,7 @@ def main(d):
         a.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     out = os.path.join(d, "bending.png")
-    fig.savefig(out + ".tmp.png", dpi=110)
-    os.replace(out + ".tmp.png", out)
+    save_atomic(fig, out, dpi=110)
 
 
 if __name__ == "__main__":

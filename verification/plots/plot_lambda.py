@@ -15,6 +15,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from plot_common import save_atomic  # noqa: E402
+
 
 def main(d, grid="32"):
     rows = []
@@ -76,8 +78,7 @@ def main(d, grid="32"):
     fig.suptitle(f"neo-Hookean sphere, Stokes flow, {grid}$^3$ grid: viscosity ratio", fontsize=9)
     fig.tight_layout()
     out = os.path.join(d, "lambda_study.png")
-    fig.savefig(out + ".tmp.png", dpi=100)
-    os.replace(out + ".tmp.png", out)
+    save_atomic(fig, out)
 
 
 if __name__ == "__main__":

@@ -13,6 +13,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from plot_common import save_atomic  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 REF = os.path.join(HERE, "..", "reference", "sphere_nh_lambda1.csv")
 
@@ -73,8 +75,7 @@ def main(d):
     fig.suptitle(label, fontsize=9)
     fig.tight_layout()
     out = os.path.join(d, "shear.png")
-    fig.savefig(out + ".tmp.png", dpi=100)
-    os.replace(out + ".tmp.png", out)
+    save_atomic(fig, out)
 
 
 if __name__ == "__main__":

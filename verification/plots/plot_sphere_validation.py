@@ -15,6 +15,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from plot_common import save_atomic  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 REF = os.path.join(HERE, "..", "reference", "sphere_nh_lambda1.csv")
 
@@ -155,8 +157,7 @@ def main(d):
         a.legend(fontsize=7)
     fig.tight_layout()
     out = os.path.join(d, "sphere_validation.png")
-    fig.savefig(out + ".tmp.png", dpi=100)
-    os.replace(out + ".tmp.png", out)
+    save_atomic(fig, out)
 
 
 if __name__ == "__main__":
