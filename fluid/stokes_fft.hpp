@@ -1,14 +1,15 @@
 #pragma once
 // Exact discrete (unsteady) Stokes solve for uniform viscosity on the MAC grid:
 //     alpha u - beta L u + G p = f,   D u = q,   u = walls on z = ±Lz/2,
-// with L the MAC Laplacian (Dirichlet ghosts at the walls). FFT in x, y; per Fourier mode one
-// real banded LU (pressure + w, 2nz-1 unknowns, bandwidth 3) factorised once and reused, then two
-// tridiagonal solves for u, v. Steady Stokes: alpha = 0, beta = mu. Implicit Euler/CN steps:
-// alpha = rho/dt, beta = mu or mu/2. The discrete equations hold to round-off.
-#include <memory>
+// with L the MAC Laplacian (Dirichlet ghosts at the walls). FFT in x, y; per Fourier mode the
+// pressure is eliminated exactly (w formulation): one symmetric positive definite pentadiagonal
+// solve for w, p from the divergence of the horizontal momentum equations, two tridiagonal solves
+// for u, v. The factors are made on the fly, vectorised over mx, in the FFT's own layout (no
+// repacking); modes (mx, my) and (mx, ny-my) share them. Steady Stokes: alpha = 0, beta = mu.
+// Implicit Euler/CN steps: alpha = rho/dt, beta = mu or mu/2. The discrete equations hold to
+// round-off (the same solution as the coupled banded LU of StokesBanded, to round-off).
 #include <vector>
 
-#include "fluid/banded.hpp"
 #include "fluid/fft.hpp"
 #include "fluid/operators.hpp"
 
@@ -17,7 +18,7 @@ namespace capsflow::fluid {
 class StokesFFT {
 public:
   StokesFFT(const Grid& g, double alpha, double beta, bool measure = true);
-  // Refactorises only if (alpha, beta) changed.
+  // Nothing is stored per mode, so a change of (alpha, beta) costs nothing.
   void set_coefficients(double alpha, double beta);
   // p is returned with zero mean. q (optional, cell-centred) must have zero mean.
   void solve(const MacField& f, MacField& u, Field& p, const Walls& walls = {}, const Field* q = nullptr);
@@ -30,19 +31,23 @@ public:
   std::size_t memory_bytes() const;
 
 private:
-  void factorise();
-  // one mode on contiguous z-columns (cq may be null)
-  void solve_mode(int mx, int my, cplx* cu, cplx* cv, cplx* cw, const cplx* cq, cplx* cp, std::vector<double>& work);
-  void solve_mode0(const Walls& walls);
+  // factors of the modes (mx, key) into the thread's workspace; then the rows my = key, ny - key
+  void factorise_row(int key, double* wk) const;
+  template <bool HasQ>
+  void solve_row(int my, double* wk, double scale);
+  void solve_mode0(const Walls& walls, double scale, bool has_q);
+  std::size_t work_doubles() const;
 
   Grid g_;
   double alpha_, beta_;
   PlaneFFT fft_;
   int nxh_;
-  std::vector<BandedLU> lu_;  // one per distinct k^2: key mx + nxh*min(my, ny-my)
   CField fu_, fv_, fw_, fp_, fq_;
-  std::vector<cplx> ex_, ey_;  // exp(i theta) per mode index
-  bool have_q_ = false;
+  std::vector<double> kx2_, ky2_;        // k^2 of the 3-point second difference per mx, my
+  std::vector<double> dxr_, dxi_, gxr_, gxi_;  // D_x, G_x per mx (real, imaginary part)
+  std::vector<double> dyr_, dyi_, gyr_, gyi_;  // D_y, G_y per my
+  std::vector<double> b0_, b1_, b2_;     // bands of Dz^T Lc Dz on the interior w faces
+  std::vector<std::vector<double>> work_;  // one workspace per thread
 };
 
 }  // namespace capsflow::fluid

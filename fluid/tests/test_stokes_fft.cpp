@@ -1,9 +1,11 @@
-// Exact uniform-viscosity Stokes solve: discrete equations to round-off, Couette exact.
+// Exact uniform-viscosity Stokes solve: discrete equations to round-off, the same solution as the
+// coupled banded LU (StokesBanded), Couette exact.
 #include <doctest/doctest.h>
 
 #include <random>
 
 #include "fluid/operators.hpp"
+#include "fluid/stokes_banded.hpp"
 #include "fluid/stokes_fft.hpp"
 
 using namespace capsflow::fluid;
@@ -62,4 +64,40 @@ TEST_CASE("stokes_fft: Couette flow is exact") {
       for (int i = 0; i < g.nx; ++i) e = std::max(e, std::abs(u.u[g.idx(i, j, k)] - g.pos(Comp::U, i, j, k)[2]));
   CHECK(e < 1e-13);
   CHECK(std::max(u.v.size() ? max_abs(u.v) : 0.0, max_abs(u.w)) < 1e-14);
+}
+
+TEST_CASE("stokes_fft: the same discrete solution as the coupled banded LU, with and without q") {
+  const Grid g(16, 10, 12, 1.0, 0.7, 1.1);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> d(-1, 1);
+  Field q(g.cells());
+  for (auto& x : q) x = d(rng);
+  double mean = 0;
+  for (double x : q) mean += x;
+  for (auto& x : q) x -= mean / double(q.size());
+  for (double alpha : {0.0, 37.0}) {
+    for (const Field* qq : std::vector<const Field*>{nullptr, &q}) {
+      StokesFFT s(g, alpha, 1.7, false);
+      StokesBanded r(g, alpha, 1.7, false);
+      const MacField f = random_force(g, 11);
+      const Walls walls{-0.3, 0.5};
+      MacField u, ur;
+      Field p, pr;
+      s.solve(f, u, p, walls, qq);
+      r.solve(f, ur, pr, walls, qq);
+      double du = 0, dp = 0;
+      for (int c = 0; c < 3; ++c)
+        for (std::size_t n = 0; n < u[c].size(); ++n) du = std::max(du, std::abs(u[c][n] - ur[c][n]));
+      for (std::size_t n = 0; n < p.size(); ++n) dp = std::max(dp, std::abs(p[n] - pr[n]));
+      CAPTURE(alpha);
+      CAPTURE(qq != nullptr);
+      CHECK(du < 1e-12 * ur.max_abs());
+      CHECK(dp < 1e-12 * max_abs(pr));
+      Field div;
+      divergence(g, u, div);
+      double e = 0;
+      for (std::size_t n = 0; n < div.size(); ++n) e = std::max(e, std::abs(div[n] - (qq ? q[n] : 0.0)));
+      CHECK(e < 1e-11);
+    }
+  }
 }
