@@ -1,9 +1,9 @@
 # fluid: MAC-grid flow solvers (paper's projection/ADI scheme, exact FFT Stokes fast paths,
 # variable-viscosity Krylov, indicator function). Depends only on capsflow::common.
 find_package(LAPACK REQUIRED)
-set(FLUID_SOURCES grid.cpp field.cpp viscosity.cpp operators.cpp fft.cpp banded.cpp stokes_fft.cpp stokes_banded.cpp poisson.cpp
+set(FLUID_SOURCES grid.cpp field.cpp viscosity.cpp operators.cpp fft.cpp banded.cpp stokes_fft.cpp stokes_modes.cpp stokes_banded.cpp poisson.cpp
   stokes_varmu.cpp adi.cpp projection.cpp unsteady.cpp manufactured.cpp verify.cpp)
-set(FLUID_HEADERS stepper_state.hpp grid.hpp field.hpp viscosity.hpp operators.hpp fft.hpp banded.hpp tridiag.hpp stokes_fft.hpp stokes_banded.hpp threads.hpp
+set(FLUID_HEADERS stepper_state.hpp grid.hpp field.hpp viscosity.hpp operators.hpp fft.hpp banded.hpp tridiag.hpp stokes_fft.hpp stokes_modes.hpp stokes_banded.hpp threads.hpp
   poisson.hpp stokes_varmu.hpp adi.hpp projection.hpp unsteady.hpp manufactured.hpp verify.hpp)
 set(FLUID_DEPS capsflow::common Eigen3::Eigen PkgConfig::FFTW3 ${FFTW3_THREADS_LIBRARY} ${LAPACK_LIBRARIES})
 if(TARGET OpenMP::OpenMP_CXX)

@@ -12,6 +12,7 @@
 
 #include "fluid/fft.hpp"
 #include "fluid/operators.hpp"
+#include "fluid/stokes_modes.hpp"
 
 namespace capsflow::fluid {
 
@@ -31,12 +32,7 @@ public:
   std::size_t memory_bytes() const;
 
 private:
-  // factors of the modes (mx, key) into the thread's workspace; then the rows my = key, ny - key
-  void factorise_row(int key, double* wk) const;
-  template <bool HasQ>
-  void solve_row(int my, double* wk, double scale);
   void solve_mode0(const Walls& walls, double scale, bool has_q);
-  std::size_t work_doubles() const;
 
   Grid g_;
   double alpha_, beta_;
@@ -44,10 +40,10 @@ private:
   int nxh_;
   CField fu_, fv_, fw_, fp_, fq_;
   std::vector<double> kx2_, ky2_;        // k^2 of the 3-point second difference per mx, my
-  std::vector<double> dxr_, dxi_, gxr_, gxi_;  // D_x, G_x per mx (real, imaginary part)
+  Field dxr_, dxs_, gxr_, gxs_;           // D_x, G_x per mx as (re, re), (-im, im)
   std::vector<double> dyr_, dyi_, gyr_, gyi_;  // D_y, G_y per my
   std::vector<double> b0_, b1_, b2_;     // bands of Dz^T Lc Dz on the interior w faces
-  std::vector<std::vector<double>> work_;  // one workspace per thread
+  std::vector<modes::Factors> work_;  // one per thread
 };
 
 }  // namespace capsflow::fluid
