@@ -5,9 +5,14 @@
 namespace capsflow::fluid::modes {
 
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define CAPSFLOW_CLONES __attribute__((target_clones("avx2", "default")))
+#define CAPSFLOW_HAVE_AVX2_KERNELS 1
+#endif
+
+// Loops over the modes of local arrays that do not overlap (GCC ignores __restrict on locals).
+#if defined(__GNUC__) && !defined(__clang__)
+#define CAPSFLOW_IVDEP _Pragma("GCC ivdep")
 #else
-#define CAPSFLOW_CLONES
+#define CAPSFLOW_IVDEP
 #endif
 
 // The helpers pass vectors by value; they are internal and inlined, so the ABI note GCC gives
@@ -24,6 +29,7 @@ using v4i = long long __attribute__((vector_size(32)));
 using v2i = long long __attribute__((vector_size(16)));
 
 #define CAPSFLOW_INLINE inline __attribute__((always_inline))
+#define CAPSFLOW_LAMBDA_INLINE __attribute__((always_inline))
 CAPSFLOW_INLINE v4 swap_ri(v4 x) {
 #if defined(__clang__)
   return __builtin_shufflevector(x, x, 1, 0, 3, 2);
@@ -43,7 +49,7 @@ CAPSFLOW_INLINE V ld(const double* p) {
   return *reinterpret_cast<const V*>(p);
 }
 template <class V>
-CAPSFLOW_INLINE void st(double* p, V x) {
+CAPSFLOW_INLINE void st(double* p, V x) {  // NOLINT
   *reinterpret_cast<V*>(p) = x;
 }
 template <class V>
@@ -62,54 +68,67 @@ CAPSFLOW_INLINE v2 pattern<v2>(double a, double b) {
 // 2. back substitution for w (top down) and b = Dz w; one cell behind it p = -(Tc b + r) / kappa
 //    and the bottom-up elimination of Tc u = s fu - Gx p (and v) in the u, v rows.
 // 3. back substitution of the u, v tridiagonal solves (top down).
-// Modes [i0/2, i1/2); ghosts of Tc odd at the walls: the neighbour term -c1 x_k.
-template <class V>
-CAPSFLOW_INLINE void row_kernel(const Bands& B, double beta, double s, Factors& F, const Row& R, int i0, int i1) {
-  constexpr int L = sizeof(V) / sizeof(double), PF = 2;
-  const int nz = B.nz, n2 = 2 * B.n;
+// Modes m0..n-1, two at a time (v4), the last one alone (v2) if their number is odd. Ghosts of
+// Tc odd at the walls: the neighbour term becomes -c1 x_k.
+CAPSFLOW_INLINE void row_kernel(const Bands& B, double beta, double s, Factors& F, const Row& R, int m0) {
+  constexpr int PF = 2;  // prefetch distance in planes
+  const int nz = B.nz, n2 = 2 * B.n, i0 = 2 * m0, i4 = i0 + 4 * ((n2 - i0) / 4);
+  // body(V, i) for the modes at i (one V) over [i0, n2)
+  auto modes = [&](auto&& body) CAPSFLOW_LAMBDA_INLINE {
+    for (int i = i0; i < i4; i += 4) body(v4{}, i);
+    if (i4 < n2) body(v2{}, i4);
+  };
   const std::size_t P = R.plane;
   const double ih = B.ih, c1 = -beta * ih * ih;
-  const V DYS = pattern<V>(-R.dyi, R.dyi), GYS = pattern<V>(-R.gyi, R.gyi);
+  const v4 DYS = pattern<v4>(-R.dyi, R.dyi), GYS = pattern<v4>(-R.gyi, R.gyi);
+  auto lo = [](auto tag, v4 x) CAPSFLOW_LAMBDA_INLINE {  // the pattern as a V
+    using V = decltype(tag);
+    if constexpr (sizeof(V) == sizeof(v4))
+      return x;
+    else
+      return v2{x[0], x[1]};
+  };
   const double *c0 = F.c0.data(), *ikap = F.ikap.data(), *ks = F.ks.data();
   auto frow = [n2](const Field& x, int k) { return x.data() + std::size_t(k) * n2; };
   double* bz = F.bz.data();
   const double* zero = frow(F.e, 0);  // factor row 0 is zero
 
-  for (int i = i0; i < i1; i += L) st<V>(R.w + i, V{});
+  modes([&](auto tag, int i) CAPSFLOW_LAMBDA_INLINE { st(R.w + i, decltype(tag){}); });
   for (int k = 0; k < nz; ++k) {
     const std::size_t o = k * P;
     const double *fu = R.u + o, *fv = R.v + o;
     double* r = R.p + o;
-    if (k + PF < nz)  // rows PF planes ahead: the strided rows escape the hardware prefetcher
-      for (int i = i0; i < i1; i += 8) {
+    if (k + PF < nz)  // the strided rows escape the hardware prefetcher
+      for (int i = i0; i < n2; i += 8) {
         __builtin_prefetch(fu + PF * P + i);
         __builtin_prefetch(fv + PF * P + i);
         __builtin_prefetch(R.w + o + PF * P + i);
         __builtin_prefetch(r + PF * P + i, 1);
         if (R.q) __builtin_prefetch(R.q + o + PF * P + i);
       }
-    for (int i = i0; i < i1; i += L) {
+    const double* q = R.q ? R.q + o : nullptr;
+    const double* qm = k > 0 ? q - P : q;
+    const double* qp = k + 1 < nz ? q + P : q;
+    const double sm = k > 0 ? c1 : -c1, sp = k + 1 < nz ? c1 : -c1;
+    modes([&](auto tag, int i) CAPSFLOW_LAMBDA_INLINE {
+      using V = decltype(tag);
       const V a = ld<V>(fu + i), b = ld<V>(fv + i);
-      V x = a * ld<V>(B.dxr + i) + swap_ri(a) * ld<V>(B.dxs + i) + b * R.dyr + swap_ri(b) * DYS;
-      if (R.q) {
-        const double* q = R.q + o;
-        const double* qm = k > 0 ? q - P : q;
-        const double* qp = k + 1 < nz ? q + P : q;
-        const double sm = k > 0 ? c1 : -c1, sp = k + 1 < nz ? c1 : -c1;
-        x -= ld<V>(c0 + i) * ld<V>(q + i) + sm * ld<V>(qm + i) + sp * ld<V>(qp + i);
-      }
-      st<V>(r + i, x * s);
-    }
+      V x = a * ld<V>(B.dxr + i) + swap_ri(a) * ld<V>(B.dxs + i) + b * R.dyr + swap_ri(b) * lo(tag, DYS);
+      if (q) x -= ld<V>(c0 + i) * ld<V>(q + i) + sm * ld<V>(qm + i) + sp * ld<V>(qp + i);
+      st(r + i, x * s);
+    });
     if (k == 0) continue;
     double* y = R.w + o;
     const double *rm = r - P, *y1 = y - P, *y2 = k >= 2 ? y - 2 * P : zero;
     const double *ek = frow(F.e, k), *fk = frow(F.f, k);
-    for (int i = i0; i < i1; i += L)
-      st<V>(y + i, ld<V>(ks + i) * ld<V>(y + i) + (ld<V>(r + i) - ld<V>(rm + i)) * ih - ld<V>(ek + i) * ld<V>(y1 + i) -
-                       ld<V>(fk + i) * ld<V>(y2 + i));
+    modes([&](auto tag, int i) CAPSFLOW_LAMBDA_INLINE {
+      using V = decltype(tag);
+      st(y + i, ld<V>(ks + i) * ld<V>(y + i) + (ld<V>(r + i) - ld<V>(rm + i)) * ih - ld<V>(ek + i) * ld<V>(y1 + i) -
+                    ld<V>(fk + i) * ld<V>(y2 + i));
+    });
   }
 
-  auto cell = [&](int k) {
+  auto cell = [&](int k) CAPSFLOW_LAMBDA_INLINE {
     const double* bk = bz + std::size_t(k) * n2;
     const double* bm = k > 0 ? bk - n2 : bk;
     const double* bp = k + 1 < nz ? bk + n2 : bk;
@@ -119,14 +138,15 @@ CAPSFLOW_INLINE void row_kernel(const Bands& B, double beta, double s, Factors& 
     const double* zu1 = k + 1 < nz ? fu + P : zero;
     const double* zv1 = k + 1 < nz ? fv + P : zero;
     const double* ibk = frow(F.ib, k);
-    for (int i = i0; i < i1; i += L) {
+    modes([&](auto tag, int i) CAPSFLOW_LAMBDA_INLINE {
+      using V = decltype(tag);
       const V x = -(ld<V>(c0 + i) * ld<V>(bk + i) + sm * ld<V>(bm + i) + sp * ld<V>(bp + i) + ld<V>(p + i)) *
                   ld<V>(ikap + i);
-      st<V>(p + i, x);
-      const V gx = x * ld<V>(B.gxr + i) + swap_ri(x) * ld<V>(B.gxs + i), gy = x * R.gyr + swap_ri(x) * GYS;
-      st<V>(fu + i, (s * ld<V>(fu + i) - gx - c1 * ld<V>(zu1 + i)) * ld<V>(ibk + i));
-      st<V>(fv + i, (s * ld<V>(fv + i) - gy - c1 * ld<V>(zv1 + i)) * ld<V>(ibk + i));
-    }
+      st(p + i, x);
+      const V gx = x * ld<V>(B.gxr + i) + swap_ri(x) * ld<V>(B.gxs + i), gy = x * R.gyr + swap_ri(x) * lo(tag, GYS);
+      st(fu + i, (s * ld<V>(fu + i) - gx - c1 * ld<V>(zu1 + i)) * ld<V>(ibk + i));
+      st(fv + i, (s * ld<V>(fv + i) - gy - c1 * ld<V>(zv1 + i)) * ld<V>(ibk + i));
+    });
   };
   for (int j = nz - 1; j >= 1; --j) {
     double* w = R.w + j * P;
@@ -134,14 +154,15 @@ CAPSFLOW_INLINE void row_kernel(const Bands& B, double beta, double s, Factors& 
     const double* w2 = j + 2 < nz ? w + 2 * P : zero;
     const double *e1 = frow(F.e, j + 1), *f2 = frow(F.f, j + 2), *idj = frow(F.invd, j);
     double* b = bz + std::size_t(j) * n2;
-    for (int i = i0; i < i1; i += L) {
+    modes([&](auto tag, int i) CAPSFLOW_LAMBDA_INLINE {
+      using V = decltype(tag);
       const V x1 = ld<V>(w1 + i), x = ld<V>(w + i) * ld<V>(idj + i) - ld<V>(e1 + i) * x1 - ld<V>(f2 + i) * ld<V>(w2 + i);
-      st<V>(w + i, x);
-      st<V>(b + i, (x1 - x) * ih);
-    }
+      st(w + i, x);
+      st(b + i, (x1 - x) * ih);
+    });
     if (j + 1 < nz) cell(j + 1);
   }
-  for (int i = i0; i < i1; i += L) st<V>(bz + i, ld<V>(R.w + P + i) * ih);
+  modes([&](auto tag, int i) CAPSFLOW_LAMBDA_INLINE { st(bz + i, ld<decltype(tag)>(R.w + P + i) * ih); });
   cell(1);
   cell(0);
 
@@ -149,10 +170,11 @@ CAPSFLOW_INLINE void row_kernel(const Bands& B, double beta, double s, Factors& 
     const std::size_t o = k * P;
     double *fu = R.u + o, *fv = R.v + o;
     const double* tk = frow(F.t, k);
-    for (int i = i0; i < i1; i += L) {
-      st<V>(fu + i, ld<V>(fu + i) - ld<V>(tk + i) * ld<V>(fu - P + i));
-      st<V>(fv + i, ld<V>(fv + i) - ld<V>(tk + i) * ld<V>(fv - P + i));
-    }
+    modes([&](auto tag, int i) CAPSFLOW_LAMBDA_INLINE {
+      using V = decltype(tag);
+      st(fu + i, ld<V>(fu + i) - ld<V>(tk + i) * ld<V>(fu - P + i));
+      st(fv + i, ld<V>(fv + i) - ld<V>(tk + i) * ld<V>(fv - P + i));
+    });
   }
 }
 }  // namespace
@@ -177,53 +199,107 @@ std::size_t Factors::bytes() const {
 //   d_j = M(j,j) - e_j (m1_{j-1} - m2_{j-2} e_{j-1}) - f_j m2_{j-2}.
 // Tc (diagonal c0, minus c1 on each wall row for the odd ghost) eliminated from the bottom:
 //   beta_k = d_k - c1 t_{k+1},  t_k = c1 / beta_k.
-CAPSFLOW_CLONES void factorise(const Bands& B, double al, double be, double ky2, double s, int m0, Factors& F) {
+CAPSFLOW_INLINE void factorise_impl(const Bands& B, double al, double be, double ky2, double s, int m0, Factors& F) {
   const int nz = B.nz, n = B.n, n2 = 2 * n;
   const double ih2 = B.ih * B.ih, c1 = -be * ih2;
-  std::vector<double> kap(n), d1(n), d2(n), e1(n);  // kappa; 1/d_{j-1}, 1/d_{j-2}, e_{j-1}
+  // scalar rows (vectorised over m), then stored twice per mode
+  std::vector<double> buf(8 * std::size_t(n), 0.0);
+  double* __restrict kap = buf.data();
+  double* __restrict ee = kap + n;  // e_j, f_j, 1/d_j of the current row
+  double* __restrict ff = kap + 2 * n;
+  double* __restrict id = kap + 3 * n;
+  double* __restrict e1 = kap + 4 * n;  // e_{j-1}, 1/d_{j-1}, 1/d_{j-2}
+  double* __restrict d1 = kap + 5 * n;
+  double* __restrict d2 = kap + 6 * n;
+  double* __restrict c0 = kap + 7 * n;
+  auto dup = [&](const double* __restrict x, double* __restrict y) {
+    CAPSFLOW_IVDEP
+    for (int m = m0; m < n; ++m) y[2 * m] = y[2 * m + 1] = x[m];
+  };
+  CAPSFLOW_IVDEP
   for (int m = m0; m < n; ++m) {
     kap[m] = B.kx2[m] + ky2;
-    F.c0[2 * m] = F.c0[2 * m + 1] = al + be * kap[m] + 2 * be * ih2;
-    F.ikap[2 * m] = F.ikap[2 * m + 1] = 1 / kap[m];
-    F.ks[2 * m] = F.ks[2 * m + 1] = kap[m] * s;
+    c0[m] = al + be * kap[m] + 2 * be * ih2;
+    id[m] = 1 / kap[m];
+    ee[m] = kap[m] * s;
   }
+  dup(c0, F.c0.data());
+  dup(id, F.ikap.data());
+  dup(ee, F.ks.data());
+  for (int m = 0; m < n; ++m) id[m] = ee[m] = 0;
   for (int j = 1; j < nz; ++j) {
     const double lf1 = j >= 2 ? -ih2 : 0.0;  // Lf(j-1, j)
     const double B0 = B.b0[j], B1 = B.b1[j - 1], B2 = j >= 2 ? B.b2[j - 2] : 0.0;
-    double* __restrict ej = F.e.data() + j * n2;
-    double* __restrict fj = F.f.data() + j * n2;
-    double* __restrict idj = F.invd.data() + j * n2;
+    CAPSFLOW_IVDEP
+    for (int m = m0; m < n; ++m) {
+      d2[m] = d1[m];
+      d1[m] = id[m];
+      e1[m] = ee[m];
+    }
+    CAPSFLOW_IVDEP
     for (int m = m0; m < n; ++m) {
       const double a1 = al + 2 * be * kap[m];
       const double mm0 = kap[m] * (al + be * kap[m]) + 2 * a1 * ih2 + be * B0;
       const double m1 = a1 * lf1 + be * B1, m2 = be * B2;
-      const double ff = m2 * d2[m], g1 = m1 - m2 * e1[m], ee = g1 * d1[m];
-      const double id = 1 / (mm0 - ee * g1 - ff * m2);
-      ej[2 * m] = ej[2 * m + 1] = ee;
-      fj[2 * m] = fj[2 * m + 1] = ff;
-      idj[2 * m] = idj[2 * m + 1] = id;
-      d2[m] = d1[m];
-      d1[m] = id;
-      e1[m] = ee;
+      const double fj = m2 * d2[m], g1 = m1 - m2 * e1[m], ej = g1 * d1[m];
+      ee[m] = ej;
+      ff[m] = fj;
+      id[m] = 1 / (mm0 - ej * g1 - fj * m2);
     }
+    dup(ee, F.e.data() + j * n2);
+    dup(ff, F.f.data() + j * n2);
+    dup(id, F.invd.data() + j * n2);
   }
-  std::fill(d1.begin(), d1.end(), 0.0);  // now t_{k+1}
+  for (int m = 0; m < n; ++m) d1[m] = 0;  // t_{k+1}
   for (int k = nz - 1; k >= 0; --k) {
     const double dc = -c1 * ((k == 0) + (k == nz - 1));
-    double* __restrict ibk = F.ib.data() + k * n2;
-    double* __restrict tk = F.t.data() + k * n2;
+    CAPSFLOW_IVDEP
     for (int m = m0; m < n; ++m) {
-      const double ibm = 1 / (F.c0[2 * m] + dc - c1 * d1[m]);
-      ibk[2 * m] = ibk[2 * m + 1] = ibm;
-      tk[2 * m] = tk[2 * m + 1] = d1[m] = c1 * ibm;
+      id[m] = 1 / (c0[m] + dc - c1 * d1[m]);
+      d1[m] = c1 * id[m];
     }
+    dup(id, F.ib.data() + k * n2);
+    dup(d1, F.t.data() + k * n2);
   }
 }
 
-CAPSFLOW_CLONES void solve_row(const Bands& B, double beta, double s, Factors& F, int m0, const Row& R) {
-  const int i0 = 2 * m0, i1 = 2 * B.n, i4 = i0 + 4 * ((i1 - i0) / 4);
-  row_kernel<v4>(B, beta, s, F, R, i0, i4);
-  if (i4 < i1) row_kernel<v2>(B, beta, s, F, R, i4, i1);
+namespace {
+bool g_baseline = false;
+bool avx2() {
+#ifdef CAPSFLOW_HAVE_AVX2_KERNELS
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has && !g_baseline;
+#else
+  return false;
+#endif
+}
+#ifdef CAPSFLOW_HAVE_AVX2_KERNELS
+__attribute__((target("avx2"))) void factorise_avx2(const Bands& B, double al, double be, double ky2, double s, int m0,
+                                                    Factors& F) {
+  factorise_impl(B, al, be, ky2, s, m0, F);
+}
+__attribute__((target("avx2"))) void solve_row_avx2(const Bands& B, double beta, double s, Factors& F, int m0,
+                                                    const Row& R) {
+  row_kernel(B, beta, s, F, R, m0);
+}
+#endif
+}  // namespace
+
+void use_baseline_kernels(bool on) { g_baseline = on; }
+bool avx2_kernels() { return avx2(); }
+
+void factorise(const Bands& B, double al, double be, double ky2, double s, int m0, Factors& F) {
+#ifdef CAPSFLOW_HAVE_AVX2_KERNELS
+  if (avx2()) return factorise_avx2(B, al, be, ky2, s, m0, F);
+#endif
+  factorise_impl(B, al, be, ky2, s, m0, F);
+}
+
+void solve_row(const Bands& B, double beta, double s, Factors& F, int m0, const Row& R) {
+#ifdef CAPSFLOW_HAVE_AVX2_KERNELS
+  if (avx2()) return solve_row_avx2(B, beta, s, F, m0, R);
+#endif
+  row_kernel(B, beta, s, F, R, m0);
 }
 
 }  // namespace capsflow::fluid::modes

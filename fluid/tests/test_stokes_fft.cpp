@@ -2,11 +2,13 @@
 // coupled banded LU (StokesBanded), Couette exact.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <random>
 
 #include "fluid/operators.hpp"
 #include "fluid/stokes_banded.hpp"
 #include "fluid/stokes_fft.hpp"
+#include "fluid/stokes_modes.hpp"
 
 using namespace capsflow::fluid;
 
@@ -100,4 +102,25 @@ TEST_CASE("stokes_fft: the same discrete solution as the coupled banded LU, with
       CHECK(e < 1e-11);
     }
   }
+}
+
+TEST_CASE("stokes_fft: the AVX2 and the baseline mode kernels give bitwise equal solutions") {
+  const Grid g(12, 8, 9, 1.0, 0.9, 1.2);  // odd number of modes per row: the one-mode tail too
+  Field q(g.cells(), 0.0);
+  for (std::size_t n = 0; n < q.size(); ++n) q[n] = std::sin(0.37 * double(n));
+  double mean = 0;
+  for (double x : q) mean += x;
+  for (auto& x : q) x -= mean / double(q.size());
+  const MacField f = random_force(g, 5);
+  MacField u[2];
+  Field p[2];
+  for (int b = 0; b < 2; ++b) {
+    modes::use_baseline_kernels(b == 1);
+    StokesFFT s(g, 3.0, 0.8, false);
+    s.solve(f, u[b], p[b], Walls{0.2, -0.1}, &q);
+  }
+  modes::use_baseline_kernels(false);
+  CAPTURE(modes::avx2_kernels());
+  for (int c = 0; c < 3; ++c) CHECK(u[0][c] == u[1][c]);
+  CHECK(p[0] == p[1]);
 }
