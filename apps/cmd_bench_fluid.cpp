@@ -2,7 +2,10 @@
 // manufactured forcing so each run also reports its error): median time per solve (Stokes) or per
 // step (paper's scheme), setup time, solver-owned memory (plans' buffers, factorisations, work
 // fields), and the ratio to the FFTs alone (the floor: the 7 batched 2D FFTs of one Stokes solve).
-//   stokes        exact uniform-viscosity Stokes solve (FFT + per-mode banded solve)
+//   stokes        exact uniform-viscosity Stokes solve (FFT + per-mode pressure elimination)
+//   stokes-unsteady  the same at alpha = rho/dt = 1e3, beta = mu/2 (a Crank–Nicolson step's solve)
+//   stokes-banded the reference solve it replaced (coupled banded LU per mode); diff_ref: max
+//                 |u - u_banded| / max |u_banded| against the stokes solve in the same run
 //   stokes-varmu  variable viscosity (lambda = 5) by preconditioned GMRES; also time / uniform solve
 //   paper         one step of the paper's projection/ADI scheme (Re = 0.01, AB2 on, lambda given);
 //                 for N <= --steady-max also the time to its steady state (error vs time)
@@ -23,6 +26,7 @@
 #include "fluid/manufactured.hpp"
 #include "fluid/poisson.hpp"
 #include "fluid/projection.hpp"
+#include "fluid/stokes_banded.hpp"
 #include "fluid/stokes_varmu.hpp"
 #include "fluid/threads.hpp"
 
@@ -45,13 +49,15 @@ struct Row {
   int n = 0, threads = 1, iterations = 0;
   double setup_s = 0, time_ms = 0, floor_ms = 0, ratio_floor = 0, ratio_uniform = 0, error = 0, memory_mb = 0;
   double steady_s = 0;  // paper: time to steady state (0: not measured)
+  double diff_ref = 0;  // stokes-banded: relative difference to StokesFFT
 };
 
 std::vector<Row> bench_one(const Args& a, const std::string& scheme, int n, int threads) {
   fluid::set_threads(threads);
   const fluid::Grid g(n, n, n, 1.0, 1.0, 1.0);
   const fluid::Walls walls = fluid::Walls::shear(1.0, g);
-  const double lambda = scheme == "stokes" ? 1.0 : a.lambda;
+  const bool uniform = scheme == "stokes" || scheme == "stokes-unsteady" || scheme == "stokes-banded";
+  const double lambda = uniform ? 1.0 : a.lambda;
   fluid::Manufactured m{g, 1.0, lambda, 1.0, 0.0, 0.0, 1.0};
   fluid::MacField f, u;
   fluid::Field p, mu;
@@ -60,14 +66,30 @@ std::vector<Row> bench_one(const Args& a, const std::string& scheme, int n, int 
   std::vector<Row> rows;
   Row r{scheme, n, threads};
   Timer ts;
-  if (scheme == "stokes") {
-    fluid::StokesFFT s(g, 0.0, 1.0);
+  if (scheme == "stokes" || scheme == "stokes-unsteady") {
+    const bool unsteady = scheme == "stokes-unsteady";
+    fluid::StokesFFT s(g, unsteady ? 1e3 : 0.0, unsteady ? 0.5 : 1.0);
+    r.setup_s = ts.seconds();
+    r.time_ms = 1e3 * median_seconds(a.repeats, [&] { s.solve(f, u, p, walls); });
+    r.floor_ms = 1e3 * s.fft_floor_seconds(a.repeats);
+    if (!unsteady) r.error = m.velocity_error(u);
+    r.ratio_uniform = 1;
+    r.memory_mb = s.memory_bytes() / 1048576.0;
+  } else if (scheme == "stokes-banded") {
+    fluid::StokesBanded s(g, 0.0, 1.0);
     r.setup_s = ts.seconds();
     r.time_ms = 1e3 * median_seconds(a.repeats, [&] { s.solve(f, u, p, walls); });
     r.floor_ms = 1e3 * s.fft_floor_seconds(a.repeats);
     r.error = m.velocity_error(u);
-    r.ratio_uniform = 1;
     r.memory_mb = s.memory_bytes() / 1048576.0;
+    fluid::StokesFFT x(g, 0.0, 1.0);
+    fluid::MacField ux;
+    fluid::Field px;
+    x.solve(f, ux, px, walls);
+    r.ratio_uniform = r.time_ms / (1e3 * median_seconds(a.repeats, [&] { x.solve(f, ux, px, walls); }));
+    for (int c = 0; c < 3; ++c)
+      for (std::size_t i = 0; i < u[c].size(); ++i) r.diff_ref = std::max(r.diff_ref, std::abs(u[c][i] - ux[c][i]));
+    r.diff_ref /= u.max_abs();
   } else if (scheme == "stokes-varmu") {
     fluid::StokesVarMu s(g, 0.0, 1.0);
     s.set_viscosity(mu);
@@ -122,7 +144,8 @@ std::vector<Row> bench_one(const Args& a, const std::string& scheme, int n, int 
     }
     return rows;
   } else {
-    throw Error("bench fluid: unknown scheme '" + scheme + "' (stokes, stokes-varmu, paper, poisson)");
+    throw Error("bench fluid: unknown scheme '" + scheme +
+                "' (stokes, stokes-unsteady, stokes-banded, stokes-varmu, paper, poisson)");
   }
   r.ratio_floor = r.time_ms / r.floor_ms;
   rows.push_back(r);
@@ -132,31 +155,34 @@ std::vector<Row> bench_one(const Args& a, const std::string& scheme, int n, int 
 void run(const Args& a) {
   std::vector<Row> all;
   if (!a.json)
-    std::cout << "scheme          N  thr  setup[s]  time[ms]  floor[ms]  /floor  /uniform  iters  error      mem[MB]  steady[s]\n";
+    std::cout << "scheme           N  thr  setup[s]  time[ms]  floor[ms]  /floor  /uniform  iters  error      mem[MB]  steady[s]  diff_ref\n";
   for (const auto& s : a.schemes)
     for (int n : a.n)
       for (int t : a.threads)
         for (const Row& r : bench_one(a, s, n, t)) {
           all.push_back(r);
           if (a.json) continue;
-          std::cout << std::left << std::setw(15) << r.scheme << std::right << std::setw(4) << r.n << std::setw(5) << r.threads
+          std::cout << std::left << std::setw(16) << r.scheme << std::right << std::setw(4) << r.n << std::setw(5) << r.threads
                     << std::fixed << std::setprecision(3) << std::setw(10) << r.setup_s << std::setprecision(2)
                     << std::setw(10) << r.time_ms << std::setw(11) << r.floor_ms << std::setw(8) << r.ratio_floor
                     << std::setw(10) << r.ratio_uniform << std::setw(7) << r.iterations << std::scientific
                     << std::setprecision(2) << std::setw(11) << r.error << std::fixed << std::setprecision(1)
                     << std::setw(9) << r.memory_mb << std::setprecision(2) << std::setw(11) << r.steady_s
-                    << std::defaultfloat << std::endl;
+                    << std::scientific << std::setprecision(2) << std::setw(10) << r.diff_ref << std::defaultfloat
+                    << std::endl;
         }
   nlohmann::json j = nlohmann::json::array();
   std::ostringstream csv;
-  csv << "scheme,n,threads,setup_s,time_ms,fft_floor_ms,ratio_floor,ratio_uniform,iterations,error,memory_mb,steady_s\n";
+  csv << "scheme,n,threads,setup_s,time_ms,fft_floor_ms,ratio_floor,ratio_uniform,iterations,error,memory_mb,steady_s,"
+         "diff_ref\n";
   for (const Row& r : all) {
     j.push_back({{"scheme", r.scheme}, {"n", r.n}, {"threads", r.threads}, {"setup_s", r.setup_s}, {"time_ms", r.time_ms},
                  {"fft_floor_ms", r.floor_ms}, {"ratio_floor", r.ratio_floor}, {"ratio_uniform", r.ratio_uniform},
-                 {"iterations", r.iterations}, {"error", r.error}, {"memory_mb", r.memory_mb}, {"steady_s", r.steady_s}});
+                 {"iterations", r.iterations}, {"error", r.error}, {"memory_mb", r.memory_mb}, {"steady_s", r.steady_s},
+                 {"diff_ref", r.diff_ref}});
     csv << r.scheme << ',' << r.n << ',' << r.threads << ',' << r.setup_s << ',' << r.time_ms << ',' << r.floor_ms << ','
         << r.ratio_floor << ',' << r.ratio_uniform << ',' << r.iterations << ',' << r.error << ',' << r.memory_mb << ','
-        << r.steady_s << '\n';
+        << r.steady_s << ',' << r.diff_ref << '\n';
   }
   if (a.json) std::cout << j.dump(2) << "\n";
   if (!a.out.empty()) {
@@ -170,7 +196,8 @@ RegisterCommand reg("bench fluid", "fluid solver run times vs N (Stokes FFT, var
                     [](CLI::App& sub) {
                       static Args a;
                       sub.add_option("--n", a.n, "grid sizes N (N^3 cells)")->delimiter(',');
-                      sub.add_option("--scheme", a.schemes, "stokes, stokes-varmu, paper, poisson")->delimiter(',');
+                      sub.add_option("--scheme", a.schemes, "stokes, stokes-unsteady, stokes-banded, stokes-varmu, paper, poisson")
+                          ->delimiter(',');
                       sub.add_option("--threads", a.threads, "thread counts")->delimiter(',');
                       sub.add_option("--repeats", a.repeats, "timed repeats (median)");
                       sub.add_option("--lambda", a.lambda, "viscosity ratio for stokes-varmu and paper");
