@@ -7,6 +7,9 @@
 //   capsflow bench shear                                # t = 2 at 32^3, 642 nodes; dt search at G = 0.1, 0.0125
 //   capsflow bench shear --t-end 10 --set flow.n=64 --set capsule.refine=3 --json
 //   capsflow bench shear --accuracy 1e-3 --tolerance 1e-3 --no-dt-search
+//   capsflow bench shear --split --threads 1,2 --repeats 3 --t-end 10 --set flow.n=64 --set capsule.refine=3
+// Every run reports its wall-time split (fluid, spread_interp, shell, diagnostics, io, other);
+// --split runs only the scene's own configuration, threads interleaved, and prints the medians.
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -18,7 +21,14 @@
 
 #include "apps/command.hpp"
 #include "common/error.hpp"
+#include "common/profile.hpp"
+#include "common/timer.hpp"
 #include "coupling/capsule_run.hpp"
+#include "fluid/threads.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace capsflow::app {
 namespace {
@@ -33,7 +43,18 @@ struct Args {
   double accuracy = 1e-3;   // |D - D_ref| at t_end for "equal accuracy"
   double tolerance = 1e-3;  // local error tolerance of the adaptive runs
   bool json = false, no_dt_search = false;
+  bool split = false;        // only the scene's configuration, per thread count
+  std::vector<int> threads;  // empty: leave the thread counts alone
+  int repeats = 3;
 };
+
+// fluid threads and the OpenMP default (the shell's loops) together
+void set_threads(int t) {
+  fluid::set_threads(t);
+#ifdef _OPENMP
+  omp_set_num_threads(t);
+#endif
+}
 
 coupling::Scene base_scene(const Args& a) {
   coupling::Scene s = coupling::load_scene(a.scene);
@@ -43,12 +64,23 @@ coupling::Scene base_scene(const Args& a) {
   return s;
 }
 
+// The run's summary plus its wall-time split: seconds per phase (common/profile.hpp); "other" is
+// the loop's wall time minus the phases (integrator, volume correction, bookkeeping).
 nlohmann::json run_one(coupling::Scene s, const std::string& dir) {
   coupling::RunOptions o;
   o.out = dir;
   o.progress = false;
   o.plots = false;
-  return coupling::run_capsule(s, o);
+  profile::reset();
+  nlohmann::json r = coupling::run_capsule(s, o);
+  const profile::Totals t = profile::totals();
+  double sum = 0;
+  for (int p = 0; p < profile::kPhases; ++p) {
+    r["split"][std::string(profile::name(p)) + "_s"] = t.seconds[p];
+    sum += t.seconds[p];
+  }
+  r["split"]["other_s"] = double(r["cost"]["wall_seconds"]) - sum;
+  return r;
 }
 
 // Stable = completes without a retry and keeps |dV/V| below 2 %.
@@ -83,7 +115,8 @@ nlohmann::json measure(const coupling::Scene& base, const Config& c, const Args&
           {"mean_dt", r["mean_dt"]}, {"wall_seconds", r["cost"]["wall_seconds"]},
           {"fluid_solves_per_step", r["cost"]["fluid_solves_per_step"]}, {"fluid_solves", r["cost"]["fluid_solves"]},
           {"newton_per_step", r["cost"]["newton_per_step"]}, {"krylov_per_step", r["cost"]["krylov_per_step"]},
-          {"final_D", D}, {"D_error", std::abs(D - D_ref)}, {"max_abs_volume_change", r["max_abs_volume_change"]}};
+          {"final_D", D}, {"D_error", std::abs(D - D_ref)}, {"max_abs_volume_change", r["max_abs_volume_change"]},
+          {"split", r["split"]}};
 }
 
 void print_row(const std::string& name, const nlohmann::json& m) {
@@ -158,9 +191,57 @@ void cost_table(const Args& a, const coupling::Scene& base, nlohmann::json& out)
   }
 }
 
+// The scene's own configuration at each thread count, the counts interleaved in every repeat (the
+// machine is shared: compare within one run); medians of the wall time and of each phase.
+void split_table(const Args& a, const coupling::Scene& base, nlohmann::json& out) {
+  const std::vector<int> threads = a.threads.empty() ? std::vector<int>{fluid::threads()} : a.threads;
+  const std::vector<std::string> cols = {"wall", "fluid", "spread_interp", "shell", "diagnostics", "io", "other"};
+  std::vector<std::vector<std::vector<double>>> v(threads.size(), std::vector<std::vector<double>>(cols.size()));
+  std::vector<nlohmann::json> last(threads.size());
+  for (int rep = 0; rep < a.repeats; ++rep)
+    for (std::size_t i = 0; i < threads.size(); ++i) {
+      set_threads(threads[i]);
+      const nlohmann::json r = run_one(base, a.out + "/split");
+      v[i][0].push_back(r["cost"]["wall_seconds"]);
+      for (std::size_t c = 1; c < cols.size(); ++c) v[i][c].push_back(r["split"][cols[c] + "_s"]);
+      last[i] = r;
+    }
+  if (!a.json)
+    std::cout << "wall-time split (median of " << a.repeats << ", threads interleaved): " << base.shape << ", G = " << base.G
+              << ", grid " << base.n << "^3, " << long(last[0]["nodes"]) << " nodes, t = 0.." << a.t_end << ", " << base.integrator
+              << (base.adaptive ? " adaptive" : "") << "\n  threads" << std::setw(9) << "wall [s]";
+  if (!a.json) {
+    for (std::size_t c = 1; c < cols.size(); ++c) std::cout << std::setw(15) << cols[c];
+    std::cout << std::setw(8) << "steps" << std::setw(8) << "solves" << std::setw(10) << "final D" << std::setw(9) << "speedup\n";
+  }
+  const double w1 = median(v[0][0]);
+  for (std::size_t i = 0; i < threads.size(); ++i) {
+    nlohmann::json row = {{"threads", threads[i]}, {"repeats", a.repeats}, {"steps", last[i]["steps"]},
+                          {"fluid_solves", last[i]["cost"]["fluid_solves"]}, {"final_D", last[i]["final"]["D_xz"]}};
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      row[cols[c] + "_s"] = median(v[i][c]);
+      row[cols[c] + "_all_s"] = v[i][c];
+    }
+    row["speedup"] = w1 / median(v[i][0]);
+    out["split"].push_back(row);
+    if (a.json) continue;
+    std::cout << "  " << std::setw(7) << threads[i] << std::fixed << std::setprecision(2) << std::setw(9) << median(v[i][0]);
+    for (std::size_t c = 1; c < cols.size(); ++c) std::cout << std::setw(15) << median(v[i][c]);
+    std::cout << std::setw(8) << long(last[i]["steps"]) << std::setw(8) << long(last[i]["cost"]["fluid_solves"]) << std::setprecision(5)
+              << std::setw(10) << double(last[i]["final"]["D_xz"]) << std::setprecision(2) << std::setw(8)
+              << w1 / median(v[i][0]) << std::defaultfloat << "\n";
+  }
+}
+
 void run(const Args& a) {
   nlohmann::json out;
   const coupling::Scene base = base_scene(a);
+  if (a.split) {
+    split_table(a, base, out);
+    if (a.json) std::cout << out.dump(2) << "\n";
+    return;
+  }
+  if (!a.threads.empty()) set_threads(a.threads[0]);
   if (!a.no_cost) cost_table(a, base, out);
   if (!a.no_dt_search) {
     if (!a.json)
@@ -201,6 +282,9 @@ const RegisterCommand reg("bench shear", "cost against accuracy per integrator a
   sub.add_flag("--no-cost", a->no_cost, "skip the cost/accuracy table (stable-dt search only)");
   sub.add_flag("--no-dt-search", a->no_dt_search, "skip the stable-dt search");
   sub.add_flag("--json", a->json, "print one JSON object");
+  sub.add_flag("--split", a->split, "only the scene's configuration: wall-time split per thread count");
+  sub.add_option("--threads", a->threads, "thread counts (fluid and OpenMP; --split: each, interleaved)")->delimiter(',');
+  sub.add_option("--repeats", a->repeats, "--split: runs per thread count (medians)")->capture_default_str();
   sub.callback([a] { run(*a); });
 });
 

@@ -1,4 +1,5 @@
-# common: the few utilities every module shares (errors with context, atomic file output, timing).
+# common: the few utilities every module shares (errors with context, atomic file output, timing,
+# the per-phase wall-time split).
 capsflow_add_module(common
-  SOURCES atomic_write.cpp
-  HEADERS error.hpp atomic_write.hpp timer.hpp)
+  SOURCES atomic_write.cpp profile.cpp
+  HEADERS error.hpp atomic_write.hpp timer.hpp profile.hpp)

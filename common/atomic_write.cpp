@@ -6,10 +6,12 @@
 #include <unistd.h>
 
 #include "common/error.hpp"
+#include "common/profile.hpp"
 
 namespace capsflow {
 
 void write_atomic(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  const profile::Scope prof(profile::kIO);
   namespace fs = std::filesystem;
   const fs::path target(path);
   if (target.has_parent_path()) {

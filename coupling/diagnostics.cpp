@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "common/profile.hpp"
 #include "meshes/checks.hpp"
 #include "meshes/geometry.hpp"
 
@@ -73,6 +74,7 @@ CapsuleDiagnostics::CapsuleDiagnostics(const meshes::SurfaceMesh& reference, int
 }
 
 CapsuleReport CapsuleDiagnostics::measure(const Points& x, bool quality) const {
+  const profile::Scope prof(profile::kDiagnostics);
   if (x.rows() != mesh_.num_nodes())
     throw Error("CapsuleDiagnostics: " + std::to_string(x.rows()) + " positions for a mesh of " +
                 std::to_string(mesh_.num_nodes()) + " nodes");

@@ -1,5 +1,7 @@
 #include "coupling/shell_structure.hpp"
 
+#include "common/profile.hpp"
+
 namespace capsflow::coupling {
 
 ShellStructure::ShellStructure(const meshes::SurfaceMesh& reference, const shell::ShellOptions& opt,
@@ -7,6 +9,7 @@ ShellStructure::ShellStructure(const meshes::SurfaceMesh& reference, const shell
     : model_(reference, opt), ib_(model_), method_(method) {}
 
 void ShellStructure::force(const Points& X, Points& F) {
+  const profile::Scope prof(profile::kShell);
   ++evaluations_;
   if (method_ == shell::IBForceMethod::Nodal) {  // no areas needed: F = -dE/dx
     energy_ = model_.internal_force(X, F);
@@ -18,6 +21,9 @@ void ShellStructure::force(const Points& X, Points& F) {
   F = out_.force;
 }
 
-const Eigen::SparseMatrix<double>* ShellStructure::stiffness(const Points& X) { return &model_.tangent(X); }
+const Eigen::SparseMatrix<double>* ShellStructure::stiffness(const Points& X) {
+  const profile::Scope prof(profile::kShell);
+  return &model_.tangent(X);
+}
 
 }  // namespace capsflow::coupling

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/profile.hpp"
 #include "coupling/ib_kernel.hpp"
 #include "fluid/threads.hpp"
 
@@ -41,6 +42,7 @@ void check_wall_clearance(const fluid::Grid& g, const Points& X, const char* wha
 }
 
 void Stencil::build(const fluid::Grid& g, const Points& X, const char* what) {
+  const profile::Scope prof(profile::kSpread);
   check_wall_clearance(g, X, what);
   g_ = g;
   n_ = static_cast<int>(X.rows());
@@ -75,6 +77,7 @@ void Stencil::build(const fluid::Grid& g, const Points& X, const char* what) {
 }
 
 void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate) {  // eq. (49)
+  const profile::Scope prof(profile::kSpread);
   const fluid::Grid& g = s.grid();
   if (F.rows() != s.size()) throw Error("spread: " + std::to_string(F.rows()) + " forces for " + std::to_string(s.size()) + " points");
   if (f.u.size() != g.size(fluid::Comp::U) || f.v.size() != g.size(fluid::Comp::V) ||
@@ -138,6 +141,7 @@ void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumula
 }
 
 void interpolate(const Stencil& s, const fluid::MacField& u, Points& U) {  // eq. (57)
+  const profile::Scope prof(profile::kSpread);
   const fluid::Grid& g = s.grid();
   if (u.u.size() != g.size(fluid::Comp::U) || u.v.size() != g.size(fluid::Comp::V) ||
       u.w.size() != g.size(fluid::Comp::W))

@@ -2,6 +2,7 @@
 
 #include <fftw3.h>
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 
@@ -28,7 +29,8 @@ void set_threads(int n) { g_threads = n < 1 ? 1 : n; }
 
 int threads() { return g_threads; }
 
-PlaneFFT::PlaneFFT(const Grid& g, int planes, bool measure, bool zfast) : nx_(g.nx), ny_(g.ny), nxh_(g.nx / 2 + 1), planes_(planes) {
+PlaneFFT::PlaneFFT(const Grid& g, int planes, bool measure, bool zfast, int chunk)
+    : nx_(g.nx), ny_(g.ny), nxh_(g.nx / 2 + 1), planes_(planes), chunk_(zfast ? 0 : std::min(chunk, planes)) {
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());
   fftw_setup_threads();
   const std::size_t nr = std::size_t(planes) * nx_ * ny_;
@@ -39,6 +41,20 @@ PlaneFFT::PlaneFFT(const Grid& g, int planes, bool measure, bool zfast) : nx_(g.
   const int cs = zfast ? planes : 1, cd = zfast ? 1 : ny_ * nxh_;  // spectral stride and distance
   fwd_ = fftw_plan_many_dft_r2c(2, n, planes, r, nullptr, 1, nx_ * ny_, c, nullptr, cs, cd, flags);
   bwd_ = fftw_plan_many_dft_c2r(2, n, planes, c, nullptr, cs, cd, r, nullptr, 1, nx_ * ny_, flags);
+  if (chunk_ > 0) {
+    // chunk starts keep the 64-byte alignment of the arrays (Field, CField) only if a chunk's
+    // size in bytes is a multiple of 64; otherwise FFTW must not assume any alignment
+    const std::size_t rb = sizeof(double) * nx_ * ny_ * chunk_, cb = sizeof(cplx) * ny_ * nxh_ * chunk_;
+    const unsigned cflags = flags | (rb % 64 == 0 && cb % 64 == 0 ? 0u : unsigned(FFTW_UNALIGNED));
+    fftw_plan_with_nthreads(1);
+    const int last = planes - (chunks() - 1) * chunk_;
+    for (int i = 0; i < 2; ++i) {
+      const int m = i == 0 ? chunk_ : last;
+      cfwd_[i] = fftw_plan_many_dft_r2c(2, n, m, r, nullptr, 1, nx_ * ny_, c, nullptr, 1, cd, cflags);
+      cbwd_[i] = fftw_plan_many_dft_c2r(2, n, m, c, nullptr, 1, cd, r, nullptr, 1, nx_ * ny_, cflags);
+    }
+    fftw_plan_with_nthreads(threads());
+  }
   fftw_free(r);
   fftw_free(c);
 }
@@ -47,6 +63,8 @@ PlaneFFT::~PlaneFFT() {
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());
   fftw_destroy_plan(static_cast<fftw_plan>(fwd_));
   fftw_destroy_plan(static_cast<fftw_plan>(bwd_));
+  for (void* p : {cfwd_[0], cfwd_[1], cbwd_[0], cbwd_[1]})
+    if (p) fftw_destroy_plan(static_cast<fftw_plan>(p));
 }
 
 void PlaneFFT::forward(const double* in, cplx* out) const {
@@ -55,6 +73,18 @@ void PlaneFFT::forward(const double* in, cplx* out) const {
 
 void PlaneFFT::backward(cplx* in, double* out) const {
   fftw_execute_dft_c2r(static_cast<fftw_plan>(bwd_), reinterpret_cast<fftw_complex*>(in), out);
+}
+
+void PlaneFFT::forward_chunk(int c, const double* in, cplx* out) const {
+  const std::size_t k = std::size_t(c) * chunk_;
+  fftw_execute_dft_r2c(static_cast<fftw_plan>(cfwd_[c + 1 == chunks()]), const_cast<double*>(in) + k * nx_ * ny_,
+                       reinterpret_cast<fftw_complex*>(out + k * ny_ * nxh_));
+}
+
+void PlaneFFT::backward_chunk(int c, cplx* in, double* out) const {
+  const std::size_t k = std::size_t(c) * chunk_;
+  fftw_execute_dft_c2r(static_cast<fftw_plan>(cbwd_[c + 1 == chunks()]), reinterpret_cast<fftw_complex*>(in + k * ny_ * nxh_),
+                       out + k * nx_ * ny_);
 }
 
 double k2(int m, int n, double h) {

@@ -3,7 +3,10 @@
 // Spectral layout: index (k*ny + my)*(nx/2+1) + mx (plane-major), or with zfast
 // ((my*(nx/2+1) + mx)*planes + k: each mode's z-column contiguous; measured slower overall for
 // the Stokes solve — 1.2x at 64^3, 2.5x at 128^3 for the FFTs — so StokesFFT uses plane-major).
-// Transforms are unnormalised (FFTW).
+// Transforms are unnormalised (FFTW). With chunk > 0 the planes can also be transformed in chunks
+// of `chunk` planes (the last chunk may be shorter) by the caller's threads: every chunk goes
+// through the same single-threaded plan whatever thread runs it, so the result does not depend
+// on the thread count.
 #include <complex>
 #include <cstddef>
 #include <vector>
@@ -19,7 +22,7 @@ using CField = std::vector<cplx, AlignedAllocator<cplx>>;
 
 class PlaneFFT {
 public:
-  PlaneFFT(const Grid& g, int planes, bool measure = true, bool zfast = false);
+  PlaneFFT(const Grid& g, int planes, bool measure = true, bool zfast = false, int chunk = 0);
   ~PlaneFFT();
   PlaneFFT(const PlaneFFT&) = delete;
   PlaneFFT& operator=(const PlaneFFT&) = delete;
@@ -28,11 +31,17 @@ public:
   std::size_t spectral_size() const { return std::size_t(planes_) * ny_ * nxh_; }
   void forward(const double* in, cplx* out) const;  // planes*nx*ny reals -> spectrum
   void backward(cplx* in, double* out) const;       // spectrum (destroyed) -> reals, times nx*ny
+  // Chunk c of the planes (0 <= c < chunks()); in, out: the whole arrays as for forward/backward.
+  int chunks() const { return chunk_ > 0 ? (planes_ + chunk_ - 1) / chunk_ : 0; }
+  void forward_chunk(int c, const double* in, cplx* out) const;
+  void backward_chunk(int c, cplx* in, double* out) const;
 
 private:
-  int nx_, ny_, nxh_, planes_;
+  int nx_, ny_, nxh_, planes_, chunk_;
   void* fwd_ = nullptr;
   void* bwd_ = nullptr;
+  void* cfwd_[2] = {nullptr, nullptr};  // chunk plans: full chunk, last (shorter) chunk
+  void* cbwd_[2] = {nullptr, nullptr};
 };
 
 // Wave number squared of the 3-point second difference: 4 sin^2(pi m / n) / h^2.

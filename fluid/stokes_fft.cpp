@@ -8,6 +8,7 @@
 #endif
 
 #include "common/error.hpp"
+#include "common/profile.hpp"
 #include "common/timer.hpp"
 #include "fluid/threads.hpp"
 #include "fluid/stokes_modes.hpp"
@@ -27,8 +28,12 @@
 
 namespace capsflow::fluid {
 
+namespace {
+constexpr int kChunk = 2;  // planes per FFT chunk (load balance; measured: 1-16 cost the same)
+}
+
 StokesFFT::StokesFFT(const Grid& g, double alpha, double beta, bool measure)
-    : g_(g), alpha_(alpha), beta_(beta), fft_(g, g.nz, measure), nxh_(g.nx / 2 + 1) {
+    : g_(g), alpha_(alpha), beta_(beta), fft_(g, g.nz, measure, false, kChunk), nxh_(g.nx / 2 + 1) {
   if (g.nz < 2) throw Error("StokesFFT: nz must be at least 2");
   const std::size_t ns = fft_.spectral_size();
   fu_.resize(ns);
@@ -124,20 +129,16 @@ void StokesFFT::solve_mode0(const Walls& walls, double scale, bool has_q) {
   }
 }
 
+// One parallel region per solve: the 2D FFTs in chunks of planes (the same plans on every thread
+// count), the row pairs, the inverse FFTs; the mode (0,0) with the row pair 0.
 void StokesFFT::solve(const MacField& f, MacField& u, Field& p, const Walls& walls, const Field* q) {
+  const profile::Scope prof(profile::kFluid);
   const Grid& g = g_;
   if (u.u.size() != g.size(Comp::U)) u = MacField(g);
   p.resize(g.cells());
-  fft_.forward(f.u.data(), fu_.data());
-  fft_.forward(f.v.data(), fv_.data());
-  fft_.forward(f.w.data(), fw_.data());  // planes 0..nz-1 (plane 0 is a wall: ignored)
-  if (q) {
-    fq_.resize(fu_.size());
-    fft_.forward(q->data(), fq_.data());
-  }
+  if (q) fq_.resize(fu_.size());
   const double s = 1.0 / (double(g.nx) * g.ny);  // FFTW's normalisation, applied in the mode solves
-  solve_mode0(walls, s, q != nullptr);
-  const int T = threads(), npairs = g.ny / 2 + 1, nz = g.nz;
+  const int T = threads(), npairs = g.ny / 2 + 1, nz = g.nz, nc = fft_.chunks();
   if (int(work_.size()) < T) work_.resize(T);
   for (int i = 0; i < T; ++i)
     if (work_[i].bz.size() != std::size_t(2 * nz) * nxh_) work_[i].resize(nz, nxh_);
@@ -153,8 +154,16 @@ void StokesFFT::solve(const MacField& f, MacField& u, Field& p, const Walls& wal
 #endif
     modes::Factors& F = work_[id];
 #pragma omp for schedule(static)
+    for (int c = 0; c < nc; ++c) {
+      fft_.forward_chunk(c, f.u.data(), fu_.data());
+      fft_.forward_chunk(c, f.v.data(), fv_.data());
+      fft_.forward_chunk(c, f.w.data(), fw_.data());  // planes 0..nz-1 (plane 0 is a wall: ignored)
+      if (q) fft_.forward_chunk(c, q->data(), fq_.data());
+    }
+#pragma omp for schedule(static)
     for (int key = 0; key < npairs; ++key) {
       const int m0 = key == 0 ? 1 : 0;
+      if (key == 0) solve_mode0(walls, s, q != nullptr);
       modes::factorise(bands, alpha_, beta_, ky2_[key], s, m0, F);
       for (int my : {key, g.ny - key}) {  // the rows my, ny - my share the factors
         const modes::Row R{base(fu_, my), base(fv_, my), base(fw_, my), base(fp_, my), q ? base(fq_, my) : nullptr,
@@ -163,21 +172,25 @@ void StokesFFT::solve(const MacField& f, MacField& u, Field& p, const Walls& wal
         if (key == 0 || 2 * key == g.ny) break;  // a row of its own
       }
     }
+#pragma omp for schedule(static)
+    for (int c = 0; c < nc; ++c) {
+      fft_.backward_chunk(c, fu_.data(), u.u.data());
+      fft_.backward_chunk(c, fv_.data(), u.v.data());
+      fft_.backward_chunk(c, fw_.data(), u.w.data());
+      fft_.backward_chunk(c, fp_.data(), p.data());
+    }
   }
-  fft_.backward(fu_.data(), u.u.data());
-  fft_.backward(fv_.data(), u.v.data());
-  fft_.backward(fw_.data(), u.w.data());
-  fft_.backward(fp_.data(), p.data());
-  const std::size_t nc = g.cells();
+  const std::size_t nc3 = g.cells();
   for (std::size_t n = 0; n < g.plane(); ++n) {
     u.w[n] = 0.0;
-    u.w[nc + n] = 0.0;
+    u.w[nc3 + n] = 0.0;
   }
 }
 
+// The faster of the full-batch plans and the chunked execution of the solve (the lower floor).
 double StokesFFT::fft_floor_seconds(int repeats) {
   Field r(g_.cells(), 1.0);
-  return median_seconds(repeats, [&] {
+  const double batch = median_seconds(repeats, [&] {
     fft_.forward(r.data(), fu_.data());
     fft_.forward(r.data(), fv_.data());
     fft_.forward(r.data(), fw_.data());
@@ -186,6 +199,26 @@ double StokesFFT::fft_floor_seconds(int repeats) {
     fft_.backward(fw_.data(), r.data());
     fft_.backward(fw_.data(), r.data());
   });
+  const int nc = fft_.chunks();
+  const double chunked = median_seconds(repeats, [&] {
+#pragma omp parallel num_threads(threads())
+    {
+#pragma omp for schedule(static)
+      for (int c = 0; c < nc; ++c) {
+        fft_.forward_chunk(c, r.data(), fu_.data());
+        fft_.forward_chunk(c, r.data(), fv_.data());
+        fft_.forward_chunk(c, r.data(), fw_.data());
+      }
+#pragma omp for schedule(static)
+      for (int c = 0; c < nc; ++c) {
+        fft_.backward_chunk(c, fu_.data(), r.data());
+        fft_.backward_chunk(c, fv_.data(), r.data());
+        fft_.backward_chunk(c, fw_.data(), r.data());
+        fft_.backward_chunk(c, fw_.data(), r.data());
+      }
+    }
+  });
+  return std::min(batch, chunked);
 }
 
 }  // namespace capsflow::fluid

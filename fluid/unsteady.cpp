@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "common/profile.hpp"
+
 namespace capsflow::fluid {
 
 UnsteadyStokes::UnsteadyStokes(const Grid& g, const FlowParams& prm, double theta, const KrylovOptions& kopt,
@@ -31,6 +33,7 @@ double UnsteadyStokes::cfl_dt(double cfl) const {
 }
 
 void UnsteadyStokes::step(const MacField& f, double dt) {
+  const profile::Scope prof(profile::kFluid);
   const double rho = prm_.rho;
   const bool steady = rho == 0;
   const double alpha = steady ? 0.0 : rho / dt, th = steady ? 1.0 : theta_;

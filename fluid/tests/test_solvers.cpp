@@ -3,6 +3,7 @@
 
 #include <random>
 
+#include "common/profile.hpp"
 #include "fluid/manufactured.hpp"
 #include "fluid/poisson.hpp"
 #include "fluid/projection.hpp"
@@ -139,4 +140,19 @@ TEST_CASE("unsteady: the Krylov path with a uniform viscosity field reproduces t
   }
   CHECK(b.last_krylov().converged);
   CHECK(max_abs_diff(a.velocity(), b.velocity()) < 1e-10);
+}
+
+TEST_CASE("profile: a time step counts once in the fluid phase (the solve inside it is nested)") {
+  const Grid g(8, 8, 8, 1.0, 1.0, 1.0);
+  UnsteadyStokes t(g, FlowParams{1.0, 1.0, 1.0, false}, 1.0, {}, false);
+  MacField f(g);
+  capsflow::profile::reset();
+  t.step(f, 1e-3);
+  t.step(f, 1e-3);
+  const capsflow::profile::Totals tot = capsflow::profile::totals();
+  CHECK(tot.calls[capsflow::profile::kFluid] == 2);
+  CHECK(tot.seconds[capsflow::profile::kFluid] > 0);
+  CHECK(tot.calls[capsflow::profile::kIO] == 0);
+  capsflow::profile::reset();
+  CHECK(capsflow::profile::totals().calls[capsflow::profile::kFluid] == 0);
 }

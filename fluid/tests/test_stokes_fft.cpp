@@ -9,6 +9,7 @@
 #include "fluid/stokes_banded.hpp"
 #include "fluid/stokes_fft.hpp"
 #include "fluid/stokes_modes.hpp"
+#include "fluid/threads.hpp"
 
 using namespace capsflow::fluid;
 
@@ -121,6 +122,22 @@ TEST_CASE("stokes_fft: the AVX2 and the baseline mode kernels give bitwise equal
   }
   modes::use_baseline_kernels(false);
   CAPTURE(modes::avx2_kernels());
+  for (int c = 0; c < 3; ++c) CHECK(u[0][c] == u[1][c]);
+  CHECK(p[0] == p[1]);
+}
+
+TEST_CASE("stokes_fft: bitwise the same solution on 1 and 2 threads") {
+  const Grid g(12, 10, 9, 1.0, 0.9, 1.2);  // 9 planes: a shorter last FFT chunk
+  const MacField f = random_force(g, 9);
+  MacField u[2];
+  Field p[2];
+  const int saved = threads();
+  for (int t = 0; t < 2; ++t) {
+    set_threads(t + 1);
+    StokesFFT s(g, 2.0, 0.7, false);
+    s.solve(f, u[t], p[t], Walls{0.3, -0.2});
+  }
+  set_threads(saved);
   for (int c = 0; c < 3; ++c) CHECK(u[0][c] == u[1][c]);
   CHECK(p[0] == p[1]);
 }

@@ -1,0 +1,30 @@
+#pragma once
+// Wall time per phase of a run — fluid solve, spreading/interpolation, shell force, diagnostics,
+// file output — accumulated by scoped timers placed in those kernels (`capsflow bench shear`
+// reports the split). Only the outermost scope of a phase on a thread counts, so a solve inside
+// a solve is not counted twice. Cost: two clock reads per scope.
+namespace capsflow::profile {
+
+enum Phase { kFluid, kSpread, kShell, kDiagnostics, kIO, kPhases };
+const char* name(int phase);  // "fluid", "spread_interp", "shell", "diagnostics", "io"
+
+struct Totals {
+  double seconds[kPhases] = {};
+  long calls[kPhases] = {};
+};
+Totals totals();
+void reset();
+
+class Scope {
+public:
+  explicit Scope(Phase p);
+  ~Scope();
+  Scope(const Scope&) = delete;
+  Scope& operator=(const Scope&) = delete;
+
+private:
+  Phase p_;
+  long long t0_;  // ns; < 0: nested, not timed
+};
+
+}  // namespace capsflow::profile
