@@ -48,6 +48,8 @@ void Stencil::build(const fluid::Grid& g, const Points& X, const char* what) {
   n_ = static_cast<int>(X.rows());
   e_.resize(3 * std::size_t(n_));
   plane_load_.assign(g.nz + 1, 0);
+  int bad = -1;  // a point whose stencil leaves the grid (reported after the parallel loop)
+#pragma omp parallel for num_threads(fluid::threads()) schedule(static) if (n_ >= 1000)
   for (int I = 0; I < n_; ++I)
     for (int c = 0; c < 3; ++c) {
       // Grid coordinate of the point relative to component c's node (0,0,0) (grid.hpp layout).
@@ -67,13 +69,19 @@ void Stencil::build(const fluid::Grid& g, const Points& X, const char* what) {
       // The clearance check keeps u, v stencils in 0..nz-1 and w stencils in 0..nz with zero
       // weight on the wall planes; make that explicit (w = 0 there is not an unknown).
       const int kmax = c == 2 ? g.nz : g.nz - 1;
-      if (e.k0 < 0 || e.k0 + 2 > kmax)
-        throw Error("immersed boundary: internal error, stencil of point " + std::to_string(I) + " leaves the grid");
+      if (e.k0 < 0 || e.k0 + 2 > kmax) {
+#pragma omp critical(capsflow_stencil_bad)
+        bad = bad < 0 ? I : std::min(bad, I);
+        continue;
+      }
       if (c == 2)
         for (int a = 0; a < 3; ++a)
           if (e.k0 + a == 0 || e.k0 + a == g.nz) e.wz[a] = 0.0;
-      for (int a = 0; a < 3; ++a) ++plane_load_[e.k0 + a];
     }
+  if (bad >= 0)
+    throw Error("immersed boundary: internal error, stencil of point " + std::to_string(bad) + " leaves the grid");
+  for (const Entry& e : e_)
+    for (int a = 0; a < 3; ++a) ++plane_load_[e.k0 + a];
 }
 
 void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate) {  // eq. (49)
@@ -84,8 +92,7 @@ void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumula
       f.w.size() != g.size(fluid::Comp::W)) {
     if (accumulate) throw Error("spread: accumulate into a field of the wrong size");
     f = fluid::MacField(g);
-  } else if (!accumulate) {
-    f.fill(0.0);
+    accumulate = true;  // already zero
   }
   const double inv_h3 = 1.0 / (g.hx * g.hy * g.hz);
   const std::size_t nx = g.nx, ny = g.ny;
@@ -110,6 +117,12 @@ void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumula
   }
 
   auto work = [&](int kb, int ke) {
+    if (!accumulate)  // zero the slab's planes (u, v: 0..nz-1, w: 0..nz)
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t planes = f[c].size() / g.plane();
+        const std::size_t b = std::min<std::size_t>(kb, planes), e = std::min<std::size_t>(ke, planes);
+        std::fill(f[c].begin() + b * g.plane(), f[c].begin() + e * g.plane(), 0.0);
+      }
     for (int I = 0; I < s.size(); ++I)
       for (int c = 0; c < 3; ++c) {
         const Stencil::Entry& e = s.entry(I, c);
