@@ -51,7 +51,7 @@ void UnsteadyStokes::step(const MacField& f, double dt) {
   }
   for (std::size_t n = 0; n < g_.plane(); ++n) rhs_.w[n] = rhs_.w[g_.cells() + n] = 0;
   if (!varmu_on_) {
-    fft_.set_coefficients(alpha, th * prm_.mu);  // refactorises only when dt changed
+    fft_.set_coefficients(alpha, th * prm_.mu);  // free: no stored factors
     fft_.solve(rhs_, u_, p_, walls_);
   } else {
     varmu_->set_coefficients(alpha, th);  // refactorises only when dt changed
