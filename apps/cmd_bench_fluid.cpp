@@ -66,20 +66,32 @@ std::vector<Row> bench_one(const Args& a, const std::string& scheme, int n, int 
   std::vector<Row> rows;
   Row r{scheme, n, threads};
   Timer ts;
+  // solve and floor timed alternately (one of each per round, medians): on a shared machine both
+  // then see the same load
+  auto solve_and_floor = [&](auto& s) {
+    std::vector<double> tsol, tf;
+    s.solve(f, u, p, walls);
+    for (int i = 0; i < a.repeats; ++i) {
+      Timer t;
+      s.solve(f, u, p, walls);
+      tsol.push_back(t.seconds());
+      tf.push_back(s.fft_floor_seconds(1));
+    }
+    r.time_ms = 1e3 * median(tsol);
+    r.floor_ms = 1e3 * median(tf);
+  };
   if (scheme == "stokes" || scheme == "stokes-unsteady") {
     const bool unsteady = scheme == "stokes-unsteady";
     fluid::StokesFFT s(g, unsteady ? 1e3 : 0.0, unsteady ? 0.5 : 1.0);
     r.setup_s = ts.seconds();
-    r.time_ms = 1e3 * median_seconds(a.repeats, [&] { s.solve(f, u, p, walls); });
-    r.floor_ms = 1e3 * s.fft_floor_seconds(a.repeats);
+    solve_and_floor(s);
     if (!unsteady) r.error = m.velocity_error(u);
     r.ratio_uniform = 1;
     r.memory_mb = s.memory_bytes() / 1048576.0;
   } else if (scheme == "stokes-banded") {
     fluid::StokesBanded s(g, 0.0, 1.0);
     r.setup_s = ts.seconds();
-    r.time_ms = 1e3 * median_seconds(a.repeats, [&] { s.solve(f, u, p, walls); });
-    r.floor_ms = 1e3 * s.fft_floor_seconds(a.repeats);
+    solve_and_floor(s);
     r.error = m.velocity_error(u);
     r.memory_mb = s.memory_bytes() / 1048576.0;
     fluid::StokesFFT x(g, 0.0, 1.0);

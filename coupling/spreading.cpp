@@ -162,7 +162,7 @@ void interpolate(const Stencil& s, const fluid::MacField& u, Points& U) {  // eq
   const int n = s.size();
   U.resize(n, 3);
   const std::size_t nx = g.nx, ny = g.ny;
-#pragma omp parallel for num_threads(fluid::threads()) schedule(static)
+#pragma omp parallel for num_threads(fluid::threads()) schedule(dynamic, 512)
   for (int I = 0; I < n; ++I)
     for (int c = 0; c < 3; ++c) {
       const Stencil::Entry& e = s.entry(I, c);

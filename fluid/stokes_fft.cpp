@@ -130,7 +130,8 @@ void StokesFFT::solve_mode0(const Walls& walls, double scale, bool has_q) {
 }
 
 // One parallel region per solve: the 2D FFTs in chunks of planes (the same plans on every thread
-// count), the row pairs, the inverse FFTs; the mode (0,0) with the row pair 0.
+// count), the row pairs, the inverse FFTs; the mode (0,0) with the row pair 0. Dynamic schedules:
+// on a shared machine a thread that loses its core leaves its remaining chunks to the other.
 void StokesFFT::solve(const MacField& f, MacField& u, Field& p, const Walls& walls, const Field* q) {
   const profile::Scope prof(profile::kFluid);
   const Grid& g = g_;
@@ -153,14 +154,14 @@ void StokesFFT::solve(const MacField& f, MacField& u, Field& p, const Walls& wal
     id = omp_get_thread_num();
 #endif
     modes::Factors& F = work_[id];
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 1)
     for (int c = 0; c < nc; ++c) {
       fft_.forward_chunk(c, f.u.data(), fu_.data());
       fft_.forward_chunk(c, f.v.data(), fv_.data());
       fft_.forward_chunk(c, f.w.data(), fw_.data());  // planes 0..nz-1 (plane 0 is a wall: ignored)
       if (q) fft_.forward_chunk(c, q->data(), fq_.data());
     }
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 1)
     for (int key = 0; key < npairs; ++key) {
       const int m0 = key == 0 ? 1 : 0;
       if (key == 0) solve_mode0(walls, s, q != nullptr);
@@ -172,7 +173,7 @@ void StokesFFT::solve(const MacField& f, MacField& u, Field& p, const Walls& wal
         if (key == 0 || 2 * key == g.ny) break;  // a row of its own
       }
     }
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 1)
     for (int c = 0; c < nc; ++c) {
       fft_.backward_chunk(c, fu_.data(), u.u.data());
       fft_.backward_chunk(c, fv_.data(), u.v.data());
