@@ -30,6 +30,17 @@ namespace capsflow::fluid {
 
 namespace {
 constexpr int kChunk = 2;  // planes per FFT chunk (load balance; measured: 1-16 cost the same)
+
+bool all_zero(const double* b, const double* e) {  // NaN counts as non-zero
+  for (; b + 32 <= e; b += 32) {
+    bool nz = false;
+    for (int i = 0; i < 32; ++i) nz |= b[i] != 0.0;
+    if (nz) return false;
+  }
+  for (; b < e; ++b)
+    if (*b != 0.0) return false;
+  return true;
+}
 }
 
 StokesFFT::StokesFFT(const Grid& g, double alpha, double beta, bool measure)
@@ -129,6 +140,18 @@ void StokesFFT::solve_mode0(const Walls& walls, double scale, bool has_q) {
   }
 }
 
+// A chunk of planes that is zero (a spread force away from the capsule) has a zero transform.
+void StokesFFT::forward_chunk(int c, const double* in, CField& out) const {
+  const std::size_t pr = g_.plane(), ps = std::size_t(g_.ny) * nxh_;
+  const std::size_t k0 = std::size_t(c) * kChunk, k1 = std::min<std::size_t>(k0 + kChunk, g_.nz);
+  const double *b = in + k0 * pr, *e = in + k1 * pr;
+  if (all_zero(b, e)) {
+    std::fill(out.begin() + k0 * ps, out.begin() + k1 * ps, cplx(0.0));
+    return;
+  }
+  fft_.forward_chunk(c, in, out.data());
+}
+
 // One parallel region per solve: the 2D FFTs in chunks of planes (the same plans on every thread
 // count), the row pairs, the inverse FFTs; the mode (0,0) with the row pair 0. Dynamic schedules:
 // on a shared machine a thread that loses its core leaves its remaining chunks to the other.
@@ -156,10 +179,10 @@ void StokesFFT::solve(const MacField& f, MacField& u, Field& p, const Walls& wal
     modes::Factors& F = work_[id];
 #pragma omp for schedule(dynamic, 1)
     for (int c = 0; c < nc; ++c) {
-      fft_.forward_chunk(c, f.u.data(), fu_.data());
-      fft_.forward_chunk(c, f.v.data(), fv_.data());
-      fft_.forward_chunk(c, f.w.data(), fw_.data());  // planes 0..nz-1 (plane 0 is a wall: ignored)
-      if (q) fft_.forward_chunk(c, q->data(), fq_.data());
+      forward_chunk(c, f.u.data(), fu_);
+      forward_chunk(c, f.v.data(), fv_);
+      forward_chunk(c, f.w.data(), fw_);  // planes 0..nz-1 (plane 0 is a wall: ignored)
+      if (q) forward_chunk(c, q->data(), fq_);
     }
 #pragma omp for schedule(dynamic, 1)
     for (int key = 0; key < npairs; ++key) {

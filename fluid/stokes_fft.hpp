@@ -32,6 +32,7 @@ public:
   std::size_t memory_bytes() const;
 
 private:
+  void forward_chunk(int c, const double* in, CField& out) const;
   void solve_mode0(const Walls& walls, double scale, bool has_q);
 
   Grid g_;

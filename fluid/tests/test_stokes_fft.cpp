@@ -82,7 +82,12 @@ TEST_CASE("stokes_fft: the same discrete solution as the coupled banded LU, with
     for (const Field* qq : std::vector<const Field*>{nullptr, &q}) {
       StokesFFT s(g, alpha, 1.7, false);
       StokesBanded r(g, alpha, 1.7, false);
-      const MacField f = random_force(g, 11);
+      MacField f = random_force(g, 11);
+      if (qq) {  // a force on a few planes only (the zero planes' transforms are skipped)
+        for (int c = 0; c < 3; ++c)
+          for (std::size_t n = 0; n < f[c].size(); ++n)
+            if (n / g.plane() < 3 || n / g.plane() > 6) f[c][n] = 0.0;
+      }
       const Walls walls{-0.3, 0.5};
       MacField u, ur;
       Field p, pr;
