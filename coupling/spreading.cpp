@@ -16,6 +16,12 @@
 namespace capsflow::coupling {
 namespace {
 
+// Below this many points spreading, interpolation and the stencil build run on one thread: their
+// OpenMP regions are short (tens of microseconds), and on a shared machine each one waits for a
+// thread the scheduler has taken off its core (measured: 2562 nodes, 2 threads, load 8 — 18.7 s
+// in these loops against 1.5 s on one thread over the main job's run).
+constexpr int kParallelMinPoints = 4096;
+
 int wrap(int i, int n) {
   const int r = i % n;
   return r < 0 ? r + n : r;
@@ -49,7 +55,7 @@ void Stencil::build(const fluid::Grid& g, const Points& X, const char* what) {
   e_.resize(3 * std::size_t(n_));
   plane_load_.assign(g.nz + 1, 0);
   int bad = -1;  // a point whose stencil leaves the grid (reported after the parallel loop)
-#pragma omp parallel for num_threads(fluid::threads()) schedule(static) if (n_ >= 1000)
+#pragma omp parallel for num_threads(fluid::threads()) schedule(static) if (n_ >= kParallelMinPoints)
   for (int I = 0; I < n_; ++I)
     for (int c = 0; c < 3; ++c) {
       // Grid coordinate of the point relative to component c's node (0,0,0) (grid.hpp layout).
@@ -101,7 +107,7 @@ void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumula
   // region; any split gives the same sums, point order at every grid value).
   int T = 1;
 #ifdef _OPENMP
-  T = std::max(1, std::min(fluid::threads(), g.nz + 1));
+  T = s.size() >= kParallelMinPoints ? std::max(1, std::min(fluid::threads(), g.nz + 1)) : 1;
 #endif
   std::vector<int> bound(T + 1, g.nz + 1);
   bound[0] = 0;
@@ -162,7 +168,7 @@ void interpolate(const Stencil& s, const fluid::MacField& u, Points& U) {  // eq
   const int n = s.size();
   U.resize(n, 3);
   const std::size_t nx = g.nx, ny = g.ny;
-#pragma omp parallel for num_threads(fluid::threads()) schedule(dynamic, 512)
+#pragma omp parallel for num_threads(fluid::threads()) schedule(dynamic, 512) if (n >= kParallelMinPoints)
   for (int I = 0; I < n; ++I)
     for (int c = 0; c < 3; ++c) {
       const Stencil::Entry& e = s.entry(I, c);

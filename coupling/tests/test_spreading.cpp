@@ -230,7 +230,7 @@ TEST_CASE("a marker within the kernel's reach of a wall stops the run with a cle
 TEST_CASE("spreading and interpolation give bitwise the same result on 1 and 2 threads") {
   const Grid g = test_grid();
   std::mt19937 rng(3);
-  const int n = 500;
+  const int n = 5000;  // above the size where the loops go parallel (spreading.cpp)
   const Points X = random_points(g, n, -1, rng), F = random_forces(n, rng);
   const MacField u = random_velocity(g, rng);
   const int saved = fluid::threads();
