@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/error.hpp"
+#include "common/profile.hpp"
 #include "coupling/ib_kernel.hpp"
 #include "fluid/threads.hpp"
 
@@ -14,6 +15,12 @@
 
 namespace capsflow::coupling {
 namespace {
+
+// Below this many points spreading, interpolation and the stencil build run on one thread: their
+// OpenMP regions are short (tens of microseconds), and on a shared machine each one waits for a
+// thread the scheduler has taken off its core (measured: 2562 nodes, 2 threads, load 8 — 18.7 s
+// in these loops against 1.5 s on one thread over the main job's run).
+constexpr int kParallelMinPoints = 4096;
 
 int wrap(int i, int n) {
   const int r = i % n;
@@ -51,12 +58,15 @@ void check_wall_clearance(const fluid::Grid& g, const Points& X, const char* wha
 }
 
 void Stencil::build(const fluid::Grid& g, const Points& X, const char* what, Kernel kern) {
+  const profile::Scope prof(profile::kSpread);
   check_wall_clearance(g, X, what, kern);
   g_ = g;
   kernel_ = kern;
   n_ = static_cast<int>(X.rows());
   e_.resize(3 * std::size_t(n_));
   plane_load_.assign(g.nz + 1, 0);
+  int bad = -1;  // a point whose stencil leaves the grid (reported after the parallel loop)
+#pragma omp parallel for num_threads(fluid::threads()) schedule(static) if (n_ >= kParallelMinPoints)
   for (int I = 0; I < n_; ++I)
     for (int c = 0; c < 3; ++c) {
       // Grid coordinate of the point relative to component c's node (0,0,0) (grid.hpp layout).
@@ -78,24 +88,30 @@ void Stencil::build(const fluid::Grid& g, const Points& X, const char* what, Ker
       // The clearance check keeps u, v stencils in 0..nz-1 and w stencils in 0..nz with zero
       // weight on the wall planes; make that explicit (w = 0 there is not an unknown).
       const int kmax = c == 2 ? g.nz : g.nz - 1;
-      if (e.k0 < 0 || e.k0 + e.nz - 1 > kmax)
-        throw Error("immersed boundary: internal error, stencil of point " + std::to_string(I) + " leaves the grid");
+      if (e.k0 < 0 || e.k0 + e.nz - 1 > kmax) {
+#pragma omp critical(capsflow_stencil_bad)
+        bad = bad < 0 ? I : std::min(bad, I);
+        continue;
+      }
       if (c == 2)
         for (int a = 0; a < e.nz; ++a)
           if (e.k0 + a == 0 || e.k0 + a == g.nz) e.wz[a] = 0.0;
-      for (int a = 0; a < e.nz; ++a) ++plane_load_[e.k0 + a];
     }
+  if (bad >= 0)
+    throw Error("immersed boundary: internal error, stencil of point " + std::to_string(bad) + " leaves the grid");
+  for (const Entry& e : e_)
+    for (int a = 0; a < e.nz; ++a) ++plane_load_[e.k0 + a];
 }
 
 void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate) {  // eq. (49)
+  const profile::Scope prof(profile::kSpread);
   const fluid::Grid& g = s.grid();
   if (F.rows() != s.size()) throw Error("spread: " + std::to_string(F.rows()) + " forces for " + std::to_string(s.size()) + " points");
   if (f.u.size() != g.size(fluid::Comp::U) || f.v.size() != g.size(fluid::Comp::V) ||
       f.w.size() != g.size(fluid::Comp::W)) {
     if (accumulate) throw Error("spread: accumulate into a field of the wrong size");
     f = fluid::MacField(g);
-  } else if (!accumulate) {
-    f.fill(0.0);
+    accumulate = true;  // already zero
   }
   const double inv_h3 = 1.0 / (g.hx * g.hy * g.hz);
   const std::size_t nx = g.nx, ny = g.ny;
@@ -104,7 +120,7 @@ void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumula
   // region; any split gives the same sums, point order at every grid value).
   int T = 1;
 #ifdef _OPENMP
-  T = std::max(1, std::min(fluid::threads(), g.nz + 1));
+  T = s.size() >= kParallelMinPoints ? std::max(1, std::min(fluid::threads(), g.nz + 1)) : 1;
 #endif
   std::vector<int> bound(T + 1, g.nz + 1);
   bound[0] = 0;
@@ -120,6 +136,12 @@ void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumula
   }
 
   auto work = [&](int kb, int ke) {
+    if (!accumulate)  // zero the slab's planes (u, v: 0..nz-1, w: 0..nz)
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t planes = f[c].size() / g.plane();
+        const std::size_t b = std::min<std::size_t>(kb, planes), e = std::min<std::size_t>(ke, planes);
+        std::fill(f[c].begin() + b * g.plane(), f[c].begin() + e * g.plane(), 0.0);
+      }
     for (int I = 0; I < s.size(); ++I)
       for (int c = 0; c < 3; ++c) {
         const Stencil::Entry& e = s.entry(I, c);
@@ -151,6 +173,7 @@ void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumula
 }
 
 void interpolate(const Stencil& s, const fluid::MacField& u, Points& U) {  // eq. (57)
+  const profile::Scope prof(profile::kSpread);
   const fluid::Grid& g = s.grid();
   if (u.u.size() != g.size(fluid::Comp::U) || u.v.size() != g.size(fluid::Comp::V) ||
       u.w.size() != g.size(fluid::Comp::W))
@@ -158,7 +181,7 @@ void interpolate(const Stencil& s, const fluid::MacField& u, Points& U) {  // eq
   const int n = s.size();
   U.resize(n, 3);
   const std::size_t nx = g.nx, ny = g.ny;
-#pragma omp parallel for num_threads(fluid::threads()) schedule(static)
+#pragma omp parallel for num_threads(fluid::threads()) schedule(dynamic, 512) if (n >= kParallelMinPoints)
   for (int I = 0; I < n; ++I)
     for (int c = 0; c < 3; ++c) {
       const Stencil::Entry& e = s.entry(I, c);

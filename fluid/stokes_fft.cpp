@@ -1,130 +1,111 @@
 #include "fluid/stokes_fft.hpp"
-#include "fluid/threads.hpp"
 
 #include <algorithm>
 #include <cmath>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "common/error.hpp"
+#include "common/profile.hpp"
 #include "common/timer.hpp"
+#include "fluid/threads.hpp"
+#include "fluid/stokes_modes.hpp"
 #include "fluid/tridiag.hpp"
+
+// Per Fourier mode (kappa = kx^2 + ky^2 > 0), with Tc = alpha + beta (kappa - d_zz) on cell values
+// (odd ghosts at the walls), Tf the same on the interior w faces (w = 0 on the walls), Dz the
+// face-to-cell difference and Gz = -Dz^T: the horizontal momentum equations Tc u + Gx p = fu,
+// Tc v + Gy p = fv, their divergence with a = Dx u + Dy v = q - Dz w,
+//     Tc a - kappa p = r_h = Dx fu + Dy fv   =>   kappa p = -(Tc Dz w + r),  r = r_h - Tc q,
+// and the w equation Tf w + Gz p = fw give, with the pressure eliminated,
+//     M w = kappa fw + Gz r,   M = kappa Tf + Dz^T Tc Dz
+//         = kappa sigma I + (alpha + 2 beta kappa) Lf + beta Dz^T Lc Dz,   sigma = alpha + beta kappa,
+// (Lf = Dz^T Dz, Lc: the cell Laplacians with the same wall conditions), a symmetric positive
+// definite pentadiagonal matrix: LDL^T without pivoting. Then p from the line above and u, v from
+// Tc u = fu - Gx p. All three are exact eliminations of the same linear system.
 
 namespace capsflow::fluid {
 
+namespace {
+constexpr int kChunk = 2;  // planes per FFT chunk (load balance; measured: 1-16 cost the same)
+
+bool all_zero(const double* b, const double* e) {  // NaN counts as non-zero
+  for (; b + 32 <= e; b += 32) {
+    bool nz = false;
+    for (int i = 0; i < 32; ++i) nz |= b[i] != 0.0;
+    if (nz) return false;
+  }
+  for (; b < e; ++b)
+    if (*b != 0.0) return false;
+  return true;
+}
+}
+
 StokesFFT::StokesFFT(const Grid& g, double alpha, double beta, bool measure)
-    : g_(g), alpha_(alpha), beta_(beta), fft_(g, g.nz, measure), nxh_(g.nx / 2 + 1) {
+    : g_(g), alpha_(alpha), beta_(beta), fft_(g, g.nz, measure, false, kChunk), nxh_(g.nx / 2 + 1) {
+  if (g.nz < 2) throw Error("StokesFFT: nz must be at least 2");
   const std::size_t ns = fft_.spectral_size();
   fu_.resize(ns);
   fv_.resize(ns);
   fw_.resize(ns);
   fp_.resize(ns);
-  for (int m = 0; m < nxh_; ++m) ex_.push_back(std::polar(1.0, 2 * M_PI * m / g.nx));
-  for (int m = 0; m < g.ny; ++m) ey_.push_back(std::polar(1.0, 2 * M_PI * m / g.ny));
-  factorise();
+  for (int m = 0; m < nxh_; ++m) {
+    const cplx ex = std::polar(1.0, 2 * M_PI * m / g.nx);
+    const cplx gx = (1.0 - std::conj(ex)) / g.hx, dx = (ex - 1.0) / g.hx;  // G backward, D forward difference
+    kx2_.push_back(k2(m, g.nx, g.hx));
+    for (double sg : {-1.0, 1.0}) {  // duplicated per (re, im) lane: (re, re), (-im, im)
+      dxr_.push_back(dx.real());
+      dxs_.push_back(sg * dx.imag());
+      gxr_.push_back(gx.real());
+      gxs_.push_back(sg * gx.imag());
+    }
+  }
+  for (int m = 0; m < g.ny; ++m) {
+    const cplx ey = std::polar(1.0, 2 * M_PI * m / g.ny);
+    const cplx gy = (1.0 - std::conj(ey)) / g.hy, dy = (ey - 1.0) / g.hy;
+    ky2_.push_back(k2(m, g.ny, g.hy));
+    dyr_.push_back(dy.real());
+    dyi_.push_back(dy.imag());
+    gyr_.push_back(gy.real());
+    gyi_.push_back(gy.imag());
+  }
+  // Bands of B = Dz^T Lc Dz (faces 1..nz-1), column by column: b0[l] = B(l,l), b1[l] = B(l+1,l),
+  // b2[l] = B(l+2,l); zero outside the matrix.
+  const int nz = g.nz;
+  const double h = g.hz;
+  b0_.assign(nz + 2, 0.0);
+  b1_.assign(nz + 2, 0.0);
+  b2_.assign(nz + 2, 0.0);
+  std::vector<double> a(nz), la(nz);
+  for (int l = 1; l < nz; ++l) {
+    std::fill(a.begin(), a.end(), 0.0);
+    a[l - 1] = 1 / h;  // Dz e_l
+    a[l] = -1 / h;
+    for (int k = 0; k < nz; ++k) {
+      const double am = k > 0 ? a[k - 1] : -a[0], ap = k + 1 < nz ? a[k + 1] : -a[nz - 1];
+      la[k] = (2 * a[k] - am - ap) / (h * h);
+    }
+    auto bj = [&](int j) { return (la[j - 1] - la[j]) / h; };  // (Dz^T y)_j
+    b0_[l] = bj(l);
+    if (l + 1 < nz) b1_[l] = bj(l + 1);
+    if (l + 2 < nz) b2_[l] = bj(l + 2);
+  }
 }
 
 void StokesFFT::set_coefficients(double alpha, double beta) {
-  if (alpha == alpha_ && beta == beta_) return;
   alpha_ = alpha;
   beta_ = beta;
-  factorise();
 }
 
 std::size_t StokesFFT::memory_bytes() const {
   std::size_t b = 4 * fu_.size() * sizeof(cplx) + fq_.size() * sizeof(cplx);
-  for (const auto& lu : lu_) b += std::size_t(lu.n()) * (10 * sizeof(double) + sizeof(int));
+  for (const auto& w : work_) b += w.bytes();
   return b;
 }
 
-// Unknowns of a mode: p_k -> 2k (k = 0..nz-1), w_k -> 2k-1 (k = 1..nz-1). Rows: the divergence of
-// the horizontal momentum equations with a = q - Dz w substituted (row 2k, scaled by hz), and the
-// w momentum equation (row 2k-1).
-void StokesFFT::factorise() {
-  const int nz = g_.nz, n = 2 * nz - 1, nyh = g_.ny / 2 + 1;
-  lu_.assign(std::size_t(nxh_) * nyh, BandedLU());
-  const double hz = g_.hz, c1 = -beta_ / (hz * hz);
-#pragma omp parallel for num_threads(threads()) schedule(dynamic)
-  for (int key = 0; key < nxh_ * nyh; ++key) {
-    const int mx = key % nxh_, my = key / nxh_;
-    if (mx == 0 && my == 0) continue;
-    const double kap = k2(mx, g_.nx, g_.hx) + k2(my, g_.ny, g_.hy);
-    const double c0 = alpha_ + beta_ * kap + 2 * beta_ / (hz * hz);
-    BandedLU lu(n, 3, 3);
-    for (int k = 0; k < nz; ++k) {
-      const int r = 2 * k;
-      auto dterm = [&](int j, double coef) {  // -coef * (w_{j+1} - w_j)
-        if (j + 1 >= 1 && j + 1 <= nz - 1) lu.add(r, 2 * (j + 1) - 1, -coef);
-        if (j >= 1 && j <= nz - 1) lu.add(r, 2 * j - 1, coef);
-      };
-      dterm(k, (k == 0 || k == nz - 1) ? c0 - c1 : c0);
-      if (k > 0) dterm(k - 1, c1);
-      if (k < nz - 1) dterm(k + 1, c1);
-      lu.add(r, r, -hz * kap);
-    }
-    for (int k = 1; k < nz; ++k) {
-      const int r = 2 * k - 1;
-      lu.add(r, r, c0);
-      if (k > 1) lu.add(r, r - 2, c1);
-      if (k < nz - 1) lu.add(r, r + 2, c1);
-      lu.add(r, 2 * k, 1 / hz);
-      lu.add(r, 2 * k - 2, -1 / hz);
-    }
-    lu.factorise();
-    lu_[key] = std::move(lu);
-  }
-}
-
-void StokesFFT::solve_mode(int mx, int my, cplx* cu, cplx* cv, cplx* cw, const cplx* cq, cplx* cp,
-                           std::vector<double>& work) {
-  const int nz = g_.nz, n = 2 * nz - 1, ny = g_.ny;
-  const double hz = g_.hz, c1 = -beta_ / (hz * hz);
-  const cplx ex = ex_[mx], ey = ey_[my];
-  const cplx gx = (1.0 - std::conj(ex)) / g_.hx, gy = (1.0 - std::conj(ey)) / g_.hy;  // G: backward difference
-  const cplx dx = (ex - 1.0) / g_.hx, dy = (ey - 1.0) / g_.hy;                      // D: forward difference
-  const double kap = k2(mx, g_.nx, g_.hx) + k2(my, ny, g_.hy);
-  const double c0 = alpha_ + beta_ * kap + 2 * beta_ / (hz * hz);
-  const BandedLU& lu = lu_[mx + nxh_ * std::min(my, ny - my)];
-
-  cplx* b = reinterpret_cast<cplx*>(work.data());            // n complex
-  cplx* x = reinterpret_cast<cplx*>(work.data() + 2 * n);  // 2 nz complex (scratch for u, v)
-  double* tw = work.data() + 2 * n + 4 * nz;                 // Thomas multipliers
-  auto tc_q = [&](int k) -> cplx {  // (Tc q)_k with odd ghosts
-    if (!have_q_) return 0.0;
-    const cplx qk = cq[k];
-    const cplx qm = k > 0 ? cq[k - 1] : -qk;
-    const cplx qp = k + 1 < nz ? cq[k + 1] : -qk;
-    return c0 * qk + c1 * (qm + qp);
-  };
-  for (int k = 0; k < nz; ++k) {
-    b[2 * k] = hz * (dx * cu[k] + dy * cv[k] - tc_q(k));
-    if (k > 0) b[2 * k - 1] = cw[k];
-  }
-  lu.solve1(b);
-  // u, v from their tridiagonal equations Tc u = f - G p (odd ghosts at the walls): one Thomas
-  // elimination for both right-hand sides
-  cplx* y = x + nz;
-  double bet = c0 - c1;
-  x[0] = (cu[0] - gx * b[0]) / bet;
-  y[0] = (cv[0] - gy * b[0]) / bet;
-  for (int k = 1; k < nz; ++k) {
-    tw[k] = c1 / bet;
-    bet = (k == nz - 1 ? c0 - c1 : c0) - c1 * tw[k];
-    const double ib = 1.0 / bet;
-    x[k] = (cu[k] - gx * b[2 * k] - c1 * x[k - 1]) * ib;
-    y[k] = (cv[k] - gy * b[2 * k] - c1 * y[k - 1]) * ib;
-  }
-  for (int k = nz - 2; k >= 0; --k) {
-    x[k] -= tw[k + 1] * x[k + 1];
-    y[k] -= tw[k + 1] * y[k + 1];
-  }
-  cw[0] = 0.0;
-  for (int k = 0; k < nz; ++k) {
-    cu[k] = x[k];
-    cv[k] = y[k];
-    cp[k] = b[2 * k];
-    if (k > 0) cw[k] = b[2 * k - 1];
-  }
-}
-
-void StokesFFT::solve_mode0(const Walls& walls) {
+void StokesFFT::solve_mode0(const Walls& walls, double scale, bool has_q) {
   const int nz = g_.nz;
   const double hz = g_.hz, c1 = -beta_ / (hz * hz), c0 = alpha_ + 2 * beta_ / (hz * hz);
   const double nn = double(g_.nx) * g_.ny;
@@ -141,11 +122,11 @@ void StokesFFT::solve_mode0(const Walls& walls) {
       x[nz - 1] += nn * 2 * beta_ * walls.u_top / (hz * hz);
     }
     thomas(nz, a, d, c, x.data(), tw);
-    for (int k = 0; k < nz; ++k) f[k * plane] = x[k];
+    for (int k = 0; k < nz; ++k) f[k * plane] = scale * x[k];
   }
   // w from continuity (w_0 = 0), then p from the w equation (p_0 = 0, mean removed).
   std::vector<cplx> w(nz + 1, 0.0), p(nz, 0.0);
-  for (int k = 0; k + 1 < nz; ++k) w[k + 1] = w[k] + hz * (have_q_ ? fq_[k * plane] : cplx(0.0));
+  for (int k = 0; k + 1 < nz; ++k) w[k + 1] = w[k] + hz * (has_q ? fq_[k * plane] : cplx(0.0));
   cplx mean = 0.0;
   for (int k = 1; k < nz; ++k) {
     const cplx tf = c0 * w[k] + c1 * (w[k - 1] + w[k + 1]);
@@ -154,80 +135,86 @@ void StokesFFT::solve_mode0(const Walls& walls) {
   }
   mean /= double(nz);
   for (int k = 0; k < nz; ++k) {
-    fw_[k * plane] = w[k];
-    fp_[k * plane] = p[k] - mean;
+    fw_[k * plane] = scale * w[k];
+    fp_[k * plane] = scale * (p[k] - mean);
   }
 }
 
+// A chunk of planes that is zero (a spread force away from the capsule) has a zero transform.
+void StokesFFT::forward_chunk(int c, const double* in, CField& out) const {
+  const std::size_t pr = g_.plane(), ps = std::size_t(g_.ny) * nxh_;
+  const std::size_t k0 = std::size_t(c) * kChunk, k1 = std::min<std::size_t>(k0 + kChunk, g_.nz);
+  const double *b = in + k0 * pr, *e = in + k1 * pr;
+  if (all_zero(b, e)) {
+    std::fill(out.begin() + k0 * ps, out.begin() + k1 * ps, cplx(0.0));
+    return;
+  }
+  fft_.forward_chunk(c, in, out.data());
+}
+
+// One parallel region per solve: the 2D FFTs in chunks of planes (the same plans on every thread
+// count), the row pairs, the inverse FFTs; the mode (0,0) with the row pair 0. Dynamic schedules:
+// on a shared machine a thread that loses its core leaves its remaining chunks to the other.
 void StokesFFT::solve(const MacField& f, MacField& u, Field& p, const Walls& walls, const Field* q) {
+  const profile::Scope prof(profile::kFluid);
   const Grid& g = g_;
   if (u.u.size() != g.size(Comp::U)) u = MacField(g);
   p.resize(g.cells());
-  fft_.forward(f.u.data(), fu_.data());
-  fft_.forward(f.v.data(), fv_.data());
-  fft_.forward(f.w.data(), fw_.data());  // planes 0..nz-1 (plane 0 is a wall: ignored)
-  have_q_ = q != nullptr;
-  if (have_q_) {
-    fq_.resize(fu_.size());
-    fft_.forward(q->data(), fq_.data());
-  }
-  solve_mode0(walls);
-#pragma omp parallel num_threads(threads())
+  if (q) fq_.resize(fu_.size());
+  const double s = 1.0 / (double(g.nx) * g.ny);  // FFTW's normalisation, applied in the mode solves
+  const int T = threads(), npairs = g.ny / 2 + 1, nz = g.nz, nc = fft_.chunks();
+  if (int(work_.size()) < T) work_.resize(T);
+  for (int i = 0; i < T; ++i)
+    if (work_[i].bz.size() != std::size_t(2 * nz) * nxh_) work_[i].resize(nz, nxh_);
+  const modes::Bands bands{nz,          nxh_,        1 / g.hz,    kx2_.data(), b0_.data(), b1_.data(),
+                           b2_.data(),  dxr_.data(), dxs_.data(), gxr_.data(), gxs_.data()};
+  const std::size_t plane = 2 * std::size_t(g.ny) * nxh_;  // in doubles
+  auto base = [&](CField& x, int my) { return reinterpret_cast<double*>(x.data() + std::size_t(my) * nxh_); };
+#pragma omp parallel num_threads(T)
   {
-    // one row my at a time: gather the z-columns of all mx into contiguous buffers, solve, scatter
-    const int nz = g.nz, nxh = nxh_;
-    const std::size_t col = std::size_t(nxh) * nz, plane = std::size_t(g.ny) * nxh;
-    std::vector<double> work(2 * (2 * nz - 1) + 6 * nz + 8);
-    CField bu(col), bv(col), bw(col), bq(have_q_ ? col : 0), bp(col);
-#pragma omp for schedule(static)
-    for (int my = 0; my < g.ny; ++my) {
-      for (int k = 0; k < nz; ++k) {
-        const std::size_t row = k * plane + std::size_t(my) * nxh;
-        for (int mx = 0; mx < nxh; ++mx) {
-          bu[mx * nz + k] = fu_[row + mx];
-          bv[mx * nz + k] = fv_[row + mx];
-          bw[mx * nz + k] = fw_[row + mx];
-          if (have_q_) bq[mx * nz + k] = fq_[row + mx];
-        }
-      }
-      const int mx0 = my == 0 ? 1 : 0;  // mode (0,0) was solved by solve_mode0
-      for (int mx = mx0; mx < nxh; ++mx) {
-        const std::size_t o = std::size_t(mx) * nz;
-        solve_mode(mx, my, &bu[o], &bv[o], &bw[o], have_q_ ? &bq[o] : nullptr, &bp[o], work);
-      }
-      for (int k = 0; k < nz; ++k) {
-        const std::size_t row = k * plane + std::size_t(my) * nxh;
-        for (int mx = mx0; mx < nxh; ++mx) {
-          fu_[row + mx] = bu[mx * nz + k];
-          fv_[row + mx] = bv[mx * nz + k];
-          fw_[row + mx] = bw[mx * nz + k];
-          fp_[row + mx] = bp[mx * nz + k];
-        }
+    int id = 0;
+#ifdef _OPENMP
+    id = omp_get_thread_num();
+#endif
+    modes::Factors& F = work_[id];
+#pragma omp for schedule(dynamic, 1)
+    for (int c = 0; c < nc; ++c) {
+      forward_chunk(c, f.u.data(), fu_);
+      forward_chunk(c, f.v.data(), fv_);
+      forward_chunk(c, f.w.data(), fw_);  // planes 0..nz-1 (plane 0 is a wall: ignored)
+      if (q) forward_chunk(c, q->data(), fq_);
+    }
+#pragma omp for schedule(dynamic, 1)
+    for (int key = 0; key < npairs; ++key) {
+      const int m0 = key == 0 ? 1 : 0;
+      if (key == 0) solve_mode0(walls, s, q != nullptr);
+      modes::factorise(bands, alpha_, beta_, ky2_[key], s, m0, F);
+      for (int my : {key, g.ny - key}) {  // the rows my, ny - my share the factors
+        const modes::Row R{base(fu_, my), base(fv_, my), base(fw_, my), base(fp_, my), q ? base(fq_, my) : nullptr,
+                           plane,         dyr_[my],      dyi_[my],      gyr_[my],      gyi_[my]};
+        modes::solve_row(bands, beta_, s, F, m0, R);
+        if (key == 0 || 2 * key == g.ny) break;  // a row of its own
       }
     }
+#pragma omp for schedule(dynamic, 1)
+    for (int c = 0; c < nc; ++c) {
+      fft_.backward_chunk(c, fu_.data(), u.u.data());
+      fft_.backward_chunk(c, fv_.data(), u.v.data());
+      fft_.backward_chunk(c, fw_.data(), u.w.data());
+      fft_.backward_chunk(c, fp_.data(), p.data());
+    }
   }
-  const double s = 1.0 / (double(g.nx) * g.ny);
-  fft_.backward(fu_.data(), u.u.data());
-  fft_.backward(fv_.data(), u.v.data());
-  fft_.backward(fw_.data(), u.w.data());
-  fft_.backward(fp_.data(), p.data());
-  const std::size_t nc = g.cells();
-#pragma omp parallel for num_threads(threads())
-  for (std::size_t n = 0; n < nc; ++n) {
-    u.u[n] *= s;
-    u.v[n] *= s;
-    u.w[n] *= s;
-    p[n] *= s;
-  }
+  const std::size_t nc3 = g.cells();
   for (std::size_t n = 0; n < g.plane(); ++n) {
     u.w[n] = 0.0;
-    u.w[nc + n] = 0.0;
+    u.w[nc3 + n] = 0.0;
   }
 }
 
+// The faster of the full-batch plans and the chunked execution of the solve (the lower floor).
 double StokesFFT::fft_floor_seconds(int repeats) {
   Field r(g_.cells(), 1.0);
-  return median_seconds(repeats, [&] {
+  const double batch = median_seconds(repeats, [&] {
     fft_.forward(r.data(), fu_.data());
     fft_.forward(r.data(), fv_.data());
     fft_.forward(r.data(), fw_.data());
@@ -236,6 +223,26 @@ double StokesFFT::fft_floor_seconds(int repeats) {
     fft_.backward(fw_.data(), r.data());
     fft_.backward(fw_.data(), r.data());
   });
+  const int nc = fft_.chunks();
+  const double chunked = median_seconds(repeats, [&] {
+#pragma omp parallel num_threads(threads())
+    {
+#pragma omp for schedule(static)
+      for (int c = 0; c < nc; ++c) {
+        fft_.forward_chunk(c, r.data(), fu_.data());
+        fft_.forward_chunk(c, r.data(), fv_.data());
+        fft_.forward_chunk(c, r.data(), fw_.data());
+      }
+#pragma omp for schedule(static)
+      for (int c = 0; c < nc; ++c) {
+        fft_.backward_chunk(c, fu_.data(), r.data());
+        fft_.backward_chunk(c, fv_.data(), r.data());
+        fft_.backward_chunk(c, fw_.data(), r.data());
+        fft_.backward_chunk(c, fw_.data(), r.data());
+      }
+    }
+  });
+  return std::min(batch, chunked);
 }
 
 }  // namespace capsflow::fluid

@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "common/profile.hpp"
+
 namespace capsflow::fluid {
 
 UnsteadyStokes::UnsteadyStokes(const Grid& g, const FlowParams& prm, double theta, const KrylovOptions& kopt,
@@ -31,6 +33,7 @@ double UnsteadyStokes::cfl_dt(double cfl) const {
 }
 
 void UnsteadyStokes::step(const MacField& f, double dt) {
+  const profile::Scope prof(profile::kFluid);
   const double rho = prm_.rho;
   const bool steady = rho == 0;
   const double alpha = steady ? 0.0 : rho / dt, th = steady ? 1.0 : theta_;
@@ -48,7 +51,7 @@ void UnsteadyStokes::step(const MacField& f, double dt) {
   }
   for (std::size_t n = 0; n < g_.plane(); ++n) rhs_.w[n] = rhs_.w[g_.cells() + n] = 0;
   if (!varmu_on_) {
-    fft_.set_coefficients(alpha, th * prm_.mu);  // refactorises only when dt changed
+    fft_.set_coefficients(alpha, th * prm_.mu);  // free: no stored factors
     fft_.solve(rhs_, u_, p_, walls_);
   } else {
     varmu_->set_coefficients(alpha, th);  // refactorises only when dt changed

@@ -6,6 +6,7 @@
 #include <random>
 #include <sstream>
 
+#include "common/profile.hpp"
 #include "fluid/manufactured.hpp"
 #include "fluid/poisson.hpp"
 #include "fluid/projection.hpp"
@@ -288,4 +289,19 @@ TEST_CASE("stokes_varmu local defect on a window of planes: the same solution th
   for (int k = 18; k < 22; ++k)
     for (std::size_t n = 0; n < g.plane(); ++n) d3 = std::max(d3, std::abs(u1.u[k * g.plane() + n] - u3.u[k * g.plane() + n]));
   CHECK(d3 < 1e-9 * u1.max_abs());
+}
+
+TEST_CASE("profile: a time step counts once in the fluid phase (the solve inside it is nested)") {
+  const Grid g(8, 8, 8, 1.0, 1.0, 1.0);
+  UnsteadyStokes t(g, FlowParams{1.0, 1.0, 1.0, false}, 1.0, {}, false);
+  MacField f(g);
+  capsflow::profile::reset();
+  t.step(f, 1e-3);
+  t.step(f, 1e-3);
+  const capsflow::profile::Totals tot = capsflow::profile::totals();
+  CHECK(tot.calls[capsflow::profile::kFluid] == 2);
+  CHECK(tot.seconds[capsflow::profile::kFluid] > 0);
+  CHECK(tot.calls[capsflow::profile::kIO] == 0);
+  capsflow::profile::reset();
+  CHECK(capsflow::profile::totals().calls[capsflow::profile::kFluid] == 0);
 }

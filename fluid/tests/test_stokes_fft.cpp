@@ -1,11 +1,16 @@
-// Exact uniform-viscosity Stokes solve: discrete equations to round-off, Couette exact.
+// Exact uniform-viscosity Stokes solve: discrete equations to round-off, the same solution as the
+// coupled banded LU (StokesBanded), Couette exact.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <random>
 
 #include "fluid/operators.hpp"
+#include "fluid/stokes_banded.hpp"
 #include "fluid/stokes_fft.hpp"
+#include "fluid/stokes_modes.hpp"
 #include "fluid/stokes_window.hpp"
+#include "fluid/threads.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -118,4 +123,82 @@ TEST_CASE("stokes window: a force on a slab of planes gives the full solve's sol
   for (int k = 7; k < 13; ++k)
     for (std::size_t n = 0; n < g.plane(); ++n) du = std::max(du, std::abs(uw.u[k * g.plane() + n] - uf.u[k * g.plane() + n]));
   CHECK(du < 1e-12 * uf.max_abs());
+}
+
+TEST_CASE("stokes_fft: the same discrete solution as the coupled banded LU, with and without q") {
+  const Grid g(16, 10, 12, 1.0, 0.7, 1.1);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> d(-1, 1);
+  Field q(g.cells());
+  for (auto& x : q) x = d(rng);
+  double mean = 0;
+  for (double x : q) mean += x;
+  for (auto& x : q) x -= mean / double(q.size());
+  for (double alpha : {0.0, 37.0}) {
+    for (const Field* qq : std::vector<const Field*>{nullptr, &q}) {
+      StokesFFT s(g, alpha, 1.7, false);
+      StokesBanded r(g, alpha, 1.7, false);
+      MacField f = random_force(g, 11);
+      if (qq) {  // a force on a few planes only (the zero planes' transforms are skipped)
+        for (int c = 0; c < 3; ++c)
+          for (std::size_t n = 0; n < f[c].size(); ++n)
+            if (n / g.plane() < 3 || n / g.plane() > 6) f[c][n] = 0.0;
+      }
+      const Walls walls{-0.3, 0.5};
+      MacField u, ur;
+      Field p, pr;
+      s.solve(f, u, p, walls, qq);
+      r.solve(f, ur, pr, walls, qq);
+      double du = 0, dp = 0;
+      for (int c = 0; c < 3; ++c)
+        for (std::size_t n = 0; n < u[c].size(); ++n) du = std::max(du, std::abs(u[c][n] - ur[c][n]));
+      for (std::size_t n = 0; n < p.size(); ++n) dp = std::max(dp, std::abs(p[n] - pr[n]));
+      CAPTURE(alpha);
+      CAPTURE(qq != nullptr);
+      CHECK(du < 1e-12 * ur.max_abs());
+      CHECK(dp < 1e-12 * max_abs(pr));
+      Field div;
+      divergence(g, u, div);
+      double e = 0;
+      for (std::size_t n = 0; n < div.size(); ++n) e = std::max(e, std::abs(div[n] - (qq ? q[n] : 0.0)));
+      CHECK(e < 1e-11);
+    }
+  }
+}
+
+TEST_CASE("stokes_fft: the AVX2 and the baseline mode kernels give bitwise equal solutions") {
+  const Grid g(12, 8, 9, 1.0, 0.9, 1.2);  // odd number of modes per row: the one-mode tail too
+  Field q(g.cells(), 0.0);
+  for (std::size_t n = 0; n < q.size(); ++n) q[n] = std::sin(0.37 * double(n));
+  double mean = 0;
+  for (double x : q) mean += x;
+  for (auto& x : q) x -= mean / double(q.size());
+  const MacField f = random_force(g, 5);
+  MacField u[2];
+  Field p[2];
+  for (int b = 0; b < 2; ++b) {
+    modes::use_baseline_kernels(b == 1);
+    StokesFFT s(g, 3.0, 0.8, false);
+    s.solve(f, u[b], p[b], Walls{0.2, -0.1}, &q);
+  }
+  modes::use_baseline_kernels(false);
+  CAPTURE(modes::avx2_kernels());
+  for (int c = 0; c < 3; ++c) CHECK(u[0][c] == u[1][c]);
+  CHECK(p[0] == p[1]);
+}
+
+TEST_CASE("stokes_fft: bitwise the same solution on 1 and 2 threads") {
+  const Grid g(12, 10, 9, 1.0, 0.9, 1.2);  // 9 planes: a shorter last FFT chunk
+  const MacField f = random_force(g, 9);
+  MacField u[2];
+  Field p[2];
+  const int saved = threads();
+  for (int t = 0; t < 2; ++t) {
+    set_threads(t + 1);
+    StokesFFT s(g, 2.0, 0.7, false);
+    s.solve(f, u[t], p[t], Walls{0.3, -0.2});
+  }
+  set_threads(saved);
+  for (int c = 0; c < 3; ++c) CHECK(u[0][c] == u[1][c]);
+  CHECK(p[0] == p[1]);
 }
