@@ -4,6 +4,7 @@
 //
 //   capsflow shear apps/scenes/sphere_nh_G0.1.toml --out out/shear
 //   capsflow shear apps/scenes/sphere_nh_G0.1.toml --out out/shear --resume   # continue after Ctrl-C
+//   capsflow shear apps/scenes/sphere_nh_G0.1.toml --set time.t_end=200 --strict   # stop at a failed check
 //   capsflow shear apps/scenes/spheroid_0.5.toml --set time.t_end=2 --set flow.n=48
 //   capsflow shear --print-default-scene > my.toml
 #include <csignal>
@@ -11,6 +12,7 @@
 #include <memory>
 
 #include "apps/command.hpp"
+#include "apps/option_checks.hpp"
 #include "common/error.hpp"
 #include "coupling/capsule_run.hpp"
 #include "fluid/threads.hpp"
@@ -22,12 +24,13 @@ namespace {
 struct Args {
   std::string scene, out = "out/shear";
   std::vector<std::string> overrides;
-  bool resume = false, no_plot = false, quiet = false, print_default = false, json = false;
+  bool resume = false, force = false, strict = false, no_plot = false, quiet = false, print_default = false, json = false;
+  bool cut_steps = false;
   double stop_at = -1;
-  int threads = 0;
+  int threads = 0, dense_degree = 3;
 };
 
-extern "C" void on_sigint(int) { coupling::request_stop(); }
+extern "C" void on_signal(int) { coupling::request_stop(); }
 
 void run(const Args& a) {
   if (a.print_default) {
@@ -40,22 +43,40 @@ void run(const Args& a) {
   coupling::RunOptions o;
   o.out = a.out;
   o.resume = a.resume;
+  o.force = a.force;
+  o.strict = a.strict;
   o.progress = !a.quiet;
   o.stop_at = a.stop_at;
+  o.dense_degree = a.dense_degree;
+  o.cut_steps = a.cut_steps;
+  if (a.force && !a.resume) throw Error("--force: only with --resume");
   if (a.threads > 0) fluid::set_threads(a.threads);
-  std::signal(SIGINT, on_sigint);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   if (!a.quiet)
     std::cerr << "capsflow shear: " << scene.source << " -> " << a.out << " (" << scene.shape << ", " << scene.law
               << ", G = " << scene.G << ", grid " << scene.n << "^3, " << scene.integrator
               << (scene.adaptive ? ", adaptive from dt = " : ", dt = ") << scene.dt << ", t_end = " << scene.t_end << ")\n";
   const nlohmann::json s = coupling::run_capsule(scene, o);
   std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   if (!a.no_plot) verification::run_plot("plot_shear.py", "'" + a.out + "'");
   if (a.json) {
     std::cout << s.dump(2) << "\n";
   } else {
-    std::cout << "steady D_xz = " << s["steady"]["D_xz"] << ", theta/pi = " << double(s["steady"]["theta"]) / M_PI
-              << ", max |dV/V| = " << s["max_abs_volume_change"] << "\n"
+    const auto& st = s["steady"];
+    if (st["steady"])
+      std::cout << "steady D_xz = " << st["D_xz"] << ", theta/pi = " << double(st["theta"]) / M_PI;
+    else
+      std::cout << "not steady (" << st["reason"].get<std::string>() << "): D_xz in [" << st["D_xz_range"][0] << ", "
+                << st["D_xz_range"][1] << "], theta/pi in [" << double(st["theta_range"][0]) / M_PI << ", "
+                << double(st["theta_range"][1]) / M_PI << "]";
+    std::cout << " at t = " << s["t"] << ", max |dV/V| = " << s["max_abs_volume_change"] << "\n";
+    if (!s["checks"]["passed"])
+      for (const auto& f : s["checks"]["failed"])
+        std::cout << "run check failed: " << f["message"].get<std::string>() << " (worst " << f["worst_value"] << " at t = "
+                  << f["worst_t"] << ")\n";
+    std::cout
               << "cost: " << s["cost"]["wall_seconds"] << " s, " << s["steps"] << " steps, "
               << s["cost"]["fluid_solves_per_step"] << " fluid solves/step";
     if (s["adaptive"]) std::cout << ", mean dt " << s["mean_dt"] << ", " << s["rejected"] << " steps rejected";
@@ -71,9 +92,17 @@ const RegisterCommand reg("shear", "a capsule in simple shear flow from a scene 
   sub.add_option("scene", a->scene, "scene file (TOML), see apps/scenes/");
   sub.add_option("--out", a->out, "run directory")->capture_default_str();
   sub.add_option("--set", a->overrides, "override a scene key: section.key=value (repeatable)");
-  sub.add_option("--threads", a->threads, "threads of the fluid solver (default 1: measured best on a shared machine)");
-  sub.add_flag("--resume", a->resume, "continue from DIR/checkpoint.bin");
-  sub.add_option("--stop-at", a->stop_at, "stop at this time with a checkpoint (then --resume)");
+  sub.add_option("--threads", a->threads, "threads of the fluid solver (default 1: measured best on a shared machine)")
+      ->check(CLI::Range(1, 256));
+  sub.add_flag("--resume", a->resume, "continue from DIR/checkpoint.bin (of the same scene)");
+  sub.add_flag("--force", a->force, "with --resume: accept changed time/output settings (never physics)");
+  sub.add_flag("--strict", a->strict, "a failed run check ([checks]) stops the run with exit 2");
+  sub.add_option("--stop-at", a->stop_at, "stop exactly at this time with a checkpoint (then --resume)")
+      ->check(option_checks::positive());
+  sub.add_option("--dense-degree", a->dense_degree, "degree of the dense-output interpolant (1-3)")
+      ->check(CLI::Range(1, 3))
+      ->capture_default_str();
+  sub.add_flag("--cut-steps", a->cut_steps, "cut steps to land on output times (the old behaviour, for comparison)");
   sub.add_flag("--no-plot", a->no_plot, "skip the PNG plots");
   sub.add_flag("-q,--quiet", a->quiet, "no progress line");
   sub.add_flag("--json", a->json, "print the summary as JSON");

@@ -2,6 +2,7 @@
 //   capsflow --help            list subcommands
 //   capsflow mesh --help       options of one subcommand
 #include <iostream>
+#include <new>
 #include <map>
 #include <sstream>
 
@@ -40,12 +41,17 @@ int main(int argc, char** argv) {
     }
     c.setup(*parent->add_subcommand(leaf, c.summary));
   }
+  // exit codes: 0 success, 2 a user error or a failed run (with a message), 3 an internal error (a bug)
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int code = app.exit(e);  // prints --help / the option error
+    return code == 0 ? 0 : 2;
   } catch (const capsflow::Error& e) {
     std::cerr << "capsflow: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "capsflow: error: out of memory (reduce the problem size, e.g. flow.n or capsule.refine)\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "capsflow: internal error: " << e.what() << "\n";

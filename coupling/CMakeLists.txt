@@ -13,6 +13,10 @@ set(COUPLING_SOURCES
   scene.cpp
   capsule_run.cpp
   volume_correction.cpp
+  checkpoint.cpp
+  dense_output.cpp
+  run_checks.cpp
+  resources.cpp
 )
 set(COUPLING_HEADERS
   ib_kernel.hpp
@@ -29,6 +33,10 @@ set(COUPLING_HEADERS
   scene.hpp
   capsule_run.hpp
   volume_correction.hpp
+  checkpoint.hpp
+  dense_output.hpp
+  run_checks.hpp
+  resources.hpp
 )
 set(COUPLING_DEPS capsflow::fluid capsflow::shell capsflow::meshes capsflow::common Eigen3::Eigen capsflow_suitesparse
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

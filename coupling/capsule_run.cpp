@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include <unistd.h>
@@ -15,11 +16,17 @@
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "common/timer.hpp"
+#include "common/validate.hpp"
+#include "coupling/checkpoint.hpp"
+#include "coupling/dense_output.hpp"
 #include "coupling/diagnostics.hpp"
 #include "coupling/integrators.hpp"
+#include "coupling/resources.hpp"
+#include "coupling/run_checks.hpp"
 #include "coupling/shell_structure.hpp"
 #include "coupling/stokes_flow.hpp"
 #include "coupling/unsteady_flow.hpp"
+#include "coupling/spreading.hpp"
 #include "coupling/volume_correction.hpp"
 #include "meshes/checks.hpp"
 #include "meshes/gmsh_io.hpp"
@@ -68,68 +75,6 @@ shell::ShellOptions shell_options(const Scene& s) {
   return o;
 }
 
-// ---- checkpoint (binary, written atomically) ----
-struct Checkpoint {
-  long step = 0;
-  double t = 0, dt = 0, dt_prev = 0;
-  int good_steps = 0;
-  Points x, x_prev;
-  PhaseTracker::State phase;
-  Integrator::State integ;
-  long fluid_solves = 0, newton = 0, krylov = 0, retries = 0;
-  double wall = 0;
-  long next_output = 0, next_vtk = 0;
-  double volume_corrected = 0;  // sum of the relative volume errors removed by the correction
-  long rejected = 0;            // adaptive steps rejected for their error estimate
-};
-
-// One field list for writing and reading (the same order both ways, by construction).
-template <class C, class Scalar, class Pts>
-void checkpoint_fields(C& c, Scalar&& f, Pts&& fp) {
-  f(c.step); f(c.t); f(c.dt); f(c.dt_prev); f(c.good_steps);
-  fp(c.x); fp(c.x_prev);
-  f(c.phase.started); f(c.phase.theta_started); f(c.phase.alpha0); f(c.phase.theta0); f(c.phase.alpha); f(c.phase.theta);
-  f(c.integ.m0); f(c.integ.last_dt); f(c.integ.steps_since_refresh);
-  f(c.integ.last_krylov_per_newton); f(c.integ.base_krylov_per_newton); f(c.integ.has_factor);
-  fp(c.integ.x_factor);
-  f(c.fluid_solves); f(c.newton); f(c.krylov); f(c.retries); f(c.wall);
-  f(c.next_output); f(c.next_vtk); f(c.volume_corrected); f(c.rejected);
-}
-
-const char kMagic[9] = "CAPSCKP2";
-
-void write_checkpoint(const std::string& path, const Checkpoint& c, const FlowSolver& flow) {
-  write_atomic(path, [&](std::ostream& o) {
-    o.write(kMagic, 8);
-    const auto put = [&](const auto& v) { o.write(reinterpret_cast<const char*>(&v), sizeof v); };
-    checkpoint_fields(c, put, [&](const Points& p) {
-      put(static_cast<long>(p.rows()));
-      o.write(reinterpret_cast<const char*>(p.data()), static_cast<std::streamsize>(sizeof(double) * p.size()));
-    });
-    flow.save_state(o);
-  });
-}
-
-Checkpoint read_checkpoint(const std::string& path, FlowSolver* flow = nullptr) {
-  std::ifstream i(path, std::ios::binary);
-  if (!i) throw Error(path, 0, "cannot open checkpoint (nothing to resume)");
-  char magic[8];
-  i.read(magic, 8);
-  if (!i || std::string(magic, 8) != std::string(kMagic, 8)) throw Error(path, 0, "not a capsflow checkpoint");
-  Checkpoint c;
-  const auto take = [&](auto& v) { i.read(reinterpret_cast<char*>(&v), sizeof v); };
-  checkpoint_fields(c, take, [&](Points& p) {
-    long n = 0;
-    take(n);
-    if (n < 0 || n > 100000000) throw Error(path, 0, "corrupt checkpoint (point count)");
-    p.resize(n, 3);
-    i.read(reinterpret_cast<char*>(p.data()), static_cast<std::streamsize>(sizeof(double) * p.size()));
-  });
-  if (!i) throw Error(path, 0, "truncated checkpoint");
-  if (flow) flow->load_state(i);
-  return c;
-}
-
 std::string fmt_time(double s) {
   std::ostringstream o;
   if (s >= 3600) o << int(s / 3600) << "h" << std::setw(2) << std::setfill('0') << int(std::fmod(s, 3600) / 60) << "m";
@@ -137,6 +82,109 @@ std::string fmt_time(double s) {
   else o << std::fixed << std::setprecision(1) << s << "s";
   return o.str();
 }
+
+// The run directory: created if missing; a clear error if it is a file or cannot be written.
+void prepare_run_dir(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw Error("--out " + dir.string() + ": exists and is not a directory");
+  fs::create_directories(dir / "snapshots", ec);
+  if (ec) throw Error("--out " + dir.string() + ": cannot create the run directory (" + ec.message() + ")");
+  const fs::path probe = dir / ".capsflow-write-test";
+  {
+    std::ofstream o(probe);
+    if (!o) throw Error("--out " + dir.string() + ": the run directory is not writable");
+  }
+  fs::remove(probe, ec);
+}
+
+const char* kHeader =
+    "t,D_xz,theta,alpha,delta,volume_change,area_change,centroid_drift,newton,krylov,fluid_solves,dt,wall_seconds,"
+    "volume_corrected,residual,error_estimate,energy,min_angle_deg,max_aspect_ratio,checks";
+
+// t, D_xz, theta, volume_change, area_change of a time series row (our own text, from a checkpoint).
+OutputSample parse_row(const std::string& row, const std::string& where) {
+  std::vector<double> v;
+  std::size_t b = 0;
+  for (int k = 0; k < 7; ++k) {
+    const std::size_t e = row.find(',', b);
+    const std::string tok = row.substr(b, e == std::string::npos ? std::string::npos : e - b);
+    char* end = nullptr;
+    const double d = std::strtod(tok.c_str(), &end);
+    if (tok.empty() || *end != '\0') throw Error(where + ": corrupt time series row '" + row.substr(0, 60) + "'");
+    v.push_back(d);
+    if (e == std::string::npos) break;
+    b = e + 1;
+  }
+  if (v.size() < 7) throw Error(where + ": corrupt time series row '" + row.substr(0, 60) + "'");
+  OutputSample o;
+  o.t = v[0], o.D_xz = v[1], o.theta = v[2], o.volume_change = v[5], o.area_change = v[6];
+  return o;
+}
+
+// A resume must continue the same run: the checkpoint's scene against this one.
+// Returns the checkpoint's scene.
+Scene verify_resume(const Scene& now, const Checkpoint& c, uint64_t fingerprint, bool force, const std::string& ckpt) {
+  Scene then;
+  try {
+    then = parse_scene(c.scene_text, ckpt + " (its record of the scene)");
+  } catch (const Error& e) {
+    throw Error(ckpt, 0, std::string("damaged record of the run's scene: ") + e.what());
+  }
+  std::map<std::string, std::string> old;
+  for (const auto& [k, v] : scene_values(then)) old[k] = v;
+  std::string physics, settings, free;
+  for (const auto& [k, v] : scene_values(now)) {
+    auto it = old.find(k);
+    const std::string was = it == old.end() ? "(none)" : it->second;
+    if (was == v) continue;
+    const std::string d = k + " = " + was + " there, " + v + " here";
+    const KeyKind kind = key_kind(k);
+    std::string& list = kind == KeyKind::Physics ? physics : kind == KeyKind::Free ? free : settings;
+    list += (list.empty() ? "" : "; ") + d;
+  }
+  if (!physics.empty())
+    throw Error(ckpt, 0, "belongs to another run (" + physics +
+                             "): the physics and discretisation cannot change on --resume; start a new run with another --out");
+  if (c.fingerprint != fingerprint)
+    throw Error(ckpt, 0, "belongs to another run: its reference mesh differs from this scene's (capsule.mesh_file changed?)");
+  if (!settings.empty()) {
+    if (!force)
+      throw Error(ckpt, 0, "the time/output settings differ from the checkpoint's (" + settings +
+                               "): add --force to continue with the new settings");
+    std::cerr << "capsflow: --resume --force: continuing with changed settings: " << settings << "\n";
+  }
+  if (!free.empty()) std::cerr << "capsflow: resuming with " << free << "\n";
+  return then;
+}
+
+// timeseries.csv must hold the checkpoint's rows; anything else is repaired from them.
+void restore_timeseries(const fs::path& file, const std::vector<std::string>& rows, bool quiet) {
+  std::ifstream in(file);
+  std::string why;
+  if (!in) {
+    why = "missing";
+  } else {
+    std::string line;
+    if (!std::getline(in, line) || line != kHeader) why = "its header differs";
+    for (std::size_t i = 0; why.empty() && i < rows.size(); ++i)
+      if (!std::getline(in, line) || line != rows[i])
+        why = "line " + std::to_string(i + 2) + (in ? " differs from the checkpoint's record" : " is missing");
+  }
+  if (!why.empty() && !quiet)
+    std::cerr << "capsflow: " << file.string() << " was damaged (" << why << "): restored from checkpoint.bin ("
+              << rows.size() << " rows)\n";
+  write_atomic(file.string(), [&](std::ostream& os) {  // rows after the checkpoint are dropped (redone)
+    os << kHeader << '\n';
+    for (const auto& l : rows) os << l << '\n';
+  });
+}
+
+// Raised inside the run for a failure that ends it (the summary says what and why).
+struct RunFailure {
+  std::string cause, message, hint;
+  bool checkpoint_current = true;  // the current state is the last good one
+};
 
 }  // namespace
 
@@ -146,14 +194,23 @@ Points checkpoint_positions(const std::string& path) { return read_checkpoint(pa
 
 nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   validate(scene);
+  if (opt.dense_degree < 1 || opt.dense_degree > 3) throw Error("dense output: degree must be 1, 2 or 3");
   g_stop = false;
   const fs::path dir(opt.out);
-  fs::create_directories(dir / "snapshots");
+  prepare_run_dir(dir);
   const std::string ckpt_path = (dir / "checkpoint.bin").string();
 
   const meshes::SurfaceMesh mesh = build_mesh(scene);
+  check_memory(scene, mesh.num_nodes());
   const fluid::Grid grid(scene.n, scene.n, scene.n, scene.box, scene.box, scene.box);
   check_wall_clearance(grid, mesh.x, "capsule node");
+  const uint64_t fingerprint = run_fingerprint(scene, mesh);
+  Checkpoint st;
+  Scene then = scene;  // the checkpoint's scene
+  if (opt.resume) {  // read and verify before building anything large
+    st = read_checkpoint(ckpt_path);
+    then = verify_resume(scene, st, fingerprint, opt.force, ckpt_path);
+  }
   ShellStructure body(mesh, shell_options(scene),
                       scene.force == "paper" ? shell::IBForceMethod::Paper : shell::IBForceMethod::Nodal);
   std::unique_ptr<FlowSolver> flow_ptr;
@@ -172,27 +229,37 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   const CapsuleDiagnostics diag(mesh);
   std::unique_ptr<VolumeCorrection> vcorr;
   if (scene.volume_correction) vcorr = std::make_unique<VolumeCorrection>(mesh);  // V0 = the initial volume
+  DenseOutput dense(opt.dense_degree);
+  RunChecks checks(scene, diag.reference_area() / scene.G);  // E h A0
+  const double vmax = exploding_speed(scene);
+  const long vtk_stride = scene.vtk_every > 0 ? std::lround(scene.vtk_every / scene.output_every) : 0;
 
-  Checkpoint st;
-  st.x = mesh.x;
-  st.x_prev = mesh.x;
-  st.dt = st.dt_prev = scene.dt;
-  std::vector<std::string> rows;  // timeseries lines (rewritten atomically at each output)
-  const std::string header =
-      "t,D_xz,theta,alpha,delta,volume_change,area_change,centroid_drift,newton,krylov,fluid_solves,dt,wall_seconds,"
-      "volume_corrected,residual,error_estimate";
+  std::vector<std::string> rows;      // timeseries lines (rewritten atomically at each output)
+  std::vector<OutputSample> series;   // their numbers, for the summary
   meshes::PvdCollection pvd((dir / "capsule.pvd").string(), opt.resume);
   if (opt.resume) {
-    st = read_checkpoint(ckpt_path, &flow);
-    if (st.x.rows() != mesh.num_nodes()) throw Error(ckpt_path, 0, "checkpoint does not match the scene's mesh");
+    std::istringstream fs_in(st.flow_state);
+    flow.load_state(fs_in);
     integ.restore(st.integ);
-    std::ifstream in(dir / "timeseries.csv");
-    std::string line;
-    std::getline(in, line);
-    while (std::getline(in, line)) {
-      if (line.empty()) continue;
-      if (std::stod(line.substr(0, line.find(','))) <= st.t + 1e-12) rows.push_back(line);
+    dense.restore(st.hist_t, st.hist_x);
+    try {
+      checks.load(st.checks);
+    } catch (const std::exception& e) {
+      throw Error(ckpt_path, 0, std::string("damaged record of the run checks: ") + e.what());
     }
+    rows = st.rows;
+    for (const auto& r : rows) series.push_back(parse_row(r, ckpt_path));
+    restore_timeseries(dir / "timeseries.csv", rows, !opt.progress);
+    // changed settings (--force): the step and the next output follow the new ones
+    if (then.dt != scene.dt || then.adaptive != scene.adaptive || then.dt_max != scene.dt_max)
+      st.dt = scene.adaptive ? std::clamp(st.dt, scene.dt * scene.dt_min_factor, scene.dt_max) : scene.dt;
+    if (then.output_every != scene.output_every)
+      st.next_output = static_cast<long>(std::floor(st.t / scene.output_every + 1e-9)) + 1;
+  } else {
+    st.x = mesh.x;
+    st.x_prev = mesh.x;
+    st.dt = st.dt_prev = scene.dt;
+    dense.reset(0.0, st.x);
   }
   write_atomic((dir / "scene.toml").string(), scene_to_toml(scene));
   PhaseTracker phase(st.phase);
@@ -200,199 +267,290 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   const double wall0 = st.wall;
   long step_newton = 0, step_krylov = 0, step_solves = 0;
   double last_residual = 0, last_error = -1;
+  double last_checkpoint_t = st.t;
 
-  auto output = [&](bool vtk) {
-    const CapsuleReport r = diag.measure(st.x, false);
+  // diagnostics (and a snapshot) of positions x at time t
+  auto output = [&](double t, const Points& x, bool vtk) {
+    const CapsuleReport r = diag.measure(x, true);
+    Points F;
+    body.force(x, F);
+    OutputSample o;
+    o.t = t;
+    o.D_xz = r.D_xz;
+    o.volume_change = r.volume_change;
+    o.area_change = r.area_change;
+    o.min_angle_deg = r.quality.min_angle_deg;
+    o.max_aspect_ratio = r.quality.max_aspect_ratio;
+    o.inverted_elements = r.quality.inverted_elements;
+    o.energy = body.last_energy();
     const PhaseTracker::Angles a = phase.update(r.alpha, r.theta, r.D_xz > 1e-9);
-    std::ostringstream o;
-    o << std::setprecision(10) << st.t << ',' << r.D_xz << ',' << a.theta << ',' << a.alpha << ',' << a.delta << ','
+    o.theta = a.theta;
+    const std::string failed = checks.observe(o);
+    std::ostringstream l;
+    l << std::setprecision(10) << t << ',' << r.D_xz << ',' << a.theta << ',' << a.alpha << ',' << a.delta << ','
       << r.volume_change << ',' << r.area_change << ',' << r.centroid_drift.norm() << ',' << step_newton << ','
       << step_krylov << ',' << step_solves << ',' << st.dt << ',' << wall0 + wall.seconds() << ','
-      << st.volume_corrected << ',' << last_residual << ',' << last_error;
-    rows.push_back(o.str());
+      << st.volume_corrected << ',' << last_residual << ',' << last_error << ',' << o.energy << ','
+      << o.min_angle_deg << ',' << o.max_aspect_ratio << ',' << (failed.empty() ? "ok" : failed);
+    rows.push_back(l.str());
+    series.push_back(o);
     write_atomic((dir / "timeseries.csv").string(), [&](std::ostream& os) {
-      os << header << '\n';
-      for (const auto& l : rows) os << l << '\n';
+      os << kHeader << '\n';
+      for (const auto& row : rows) os << row << '\n';
     });
     if (vtk) {
       std::ostringstream name;
       name << "snapshots/capsule_" << std::setw(5) << std::setfill('0') << st.next_vtk << ".vtu";
       meshes::SurfaceMesh cur = mesh;
-      cur.x = st.x;
-      Points F;
-      body.force(st.x, F);
+      cur.x = x;
       meshes::VtkData data;
       data.add_point("force", F);
-      data.add_point("displacement", st.x - mesh.x);
+      data.add_point("displacement", x - mesh.x);
       meshes::write_vtu((dir / name.str()).string(), cur, data);
-      pvd.add(st.t, name.str());
+      pvd.add(t, name.str());
       pvd.write();
       ++st.next_vtk;
     }
     return r;
   };
   auto checkpoint = [&] {
+    st.scene_text = scene_to_toml(scene);
+    st.fingerprint = fingerprint;
     st.phase = phase.state();
     st.integ = integ.state();
     st.wall = wall0 + wall.seconds();
-    write_checkpoint(ckpt_path, st, flow);
+    st.hist_t = dense.times();
+    st.hist_x = dense.states();
+    st.rows = rows;
+    st.checks = checks.save();
+    std::ostringstream fo;
+    flow.save_state(fo);
+    st.flow_state = fo.str();
+    write_checkpoint(ckpt_path, st);
+    last_checkpoint_t = st.t;
+  };
+  auto summary = [&](const std::string& status, const RunFailure* failure) {
+    const CapsuleReport fin = diag.measure(st.x, true);
+    double maxdv = 0;
+    for (const auto& o : series) maxdv = std::max(maxdv, std::abs(o.volume_change));
+    nlohmann::json s;
+    s["status"] = status;  // completed | stopped (--stop-at) | interrupted | failed
+    if (failure)
+      s["failure"] = {{"t", st.t}, {"cause", failure->cause}, {"message", failure->message}, {"hint", failure->hint},
+                      {"checkpoint", ckpt_path}, {"checkpoint_t", last_checkpoint_t}};
+    s["scene"] = scene.source;
+    s["shape"] = scene.shape;
+    s["law"] = scene.law;
+    s["G"] = scene.G;
+    s["lambda"] = scene.lambda;
+    s["Re"] = scene.Re;
+    s["scheme"] = scene.scheme;
+    s["grid"] = scene.n;
+    s["nodes"] = mesh.num_nodes();
+    s["elements"] = mesh.num_elements();
+    s["integrator"] = scene.integrator;
+    s["dt"] = scene.dt;
+    s["t_end"] = scene.t_end;
+    s["t"] = st.t;
+    s["steps"] = st.step;
+    s["retries"] = st.retries;
+    s["adaptive"] = scene.adaptive;
+    s["rejected"] = st.rejected;
+    s["mean_dt"] = st.step > 0 ? st.t / double(st.step) : 0.0;
+    s["dense_output_degree"] = opt.cut_steps ? 0 : opt.dense_degree;
+    s["final"] = {{"D_xz", fin.D_xz}, {"theta", phase.state().theta}, {"volume_change", fin.volume_change},
+                  {"area_change", fin.area_change}, {"min_angle_deg", fin.quality.min_angle_deg},
+                  {"max_aspect_ratio", fin.quality.max_aspect_ratio}};
+    s["steady"] = steadiness(series, scene.steady_window, scene.steady_tol).json();
+    s["checks"] = checks.summary();
+    s["max_abs_volume_change"] = maxdv;
+    s["volume_correction"] = scene.volume_correction;
+    s["volume_corrected"] = st.volume_corrected;  // the leak the correction removed (relative, summed)
+    s["cost"] = {{"wall_seconds", wall0 + wall.seconds()},
+                 {"fluid_solves", st.fluid_solves},
+                 {"fluid_solves_per_step", double(st.fluid_solves) / double(std::max(1L, st.step))},
+                 {"newton_per_step", double(st.newton) / double(std::max(1L, st.step))},
+                 {"krylov_per_step", double(st.krylov) / double(std::max(1L, st.step))},
+                 {"self_mobility", integ.self_mobility()},
+                 {"last_residual", last_residual}};
+    write_atomic((dir / "summary.json").string(), s.dump(2) + "\n");
+    return s;
   };
 
-  if (!opt.resume) {
-    output(scene.vtk_every > 0);
-    st.next_output = 1;
-  }
   const double t_stop = opt.stop_at > 0 ? std::min(opt.stop_at, scene.t_end) : scene.t_end;
-  const double eps_t = 1e-9 * scene.dt;
   const bool tty = isatty(fileno(stderr));
-  long last_tenth = -1;
+  long last_tenth = -1, steps_this_run = 0;
   const auto too_inaccurate = [&](const StepReport& r) { return scene.adaptive && r.converged && r.error > scene.tolerance; };
   // error control: dt_new = dt * 0.9 (tol / err)^(1/2) (the estimates are O(dt^2)), within [0.2, 2] x dt
   const auto step_factor = [&](double err) { return err > 0 ? std::clamp(0.9 * std::sqrt(scene.tolerance / err), 0.2, 2.0) : 2.0; };
-  while (st.t < t_stop - eps_t) {
-    if (g_stop) {
-      checkpoint();
-      throw Error("interrupted at t = " + std::to_string(st.t) + ": checkpoint written to " + ckpt_path +
-                  " (continue with --resume)");
+  const std::string hint_unstable =
+      "try a smaller time.dt, time.adaptive = true with rk2 (finds the stable step), or time.integrator = \"jfnk\" "
+      "(implicit, the largest stable step)";
+  bool finished = st.t >= t_stop - 1e-9 * st.dt, interrupted = false;
+  try {
+    if (!opt.resume) {
+      output(0.0, st.x, vtk_stride > 0);
+      st.next_output = 1;
+      if (opt.strict && checks.failed()) throw RunFailure{"check", checks.last_message() + " (--strict)", "fix the mesh or relax the [checks] threshold named"};
     }
-    // do not step past the next output time
-    const double t_out = st.next_output * scene.output_every;
-    double dt = std::min(st.dt, t_out - st.t);
-    if (dt < 1e-6 * scene.dt) dt = st.dt;
-    // x^{n-1} rescaled to this step's size for the extrapolated initial guess
-    Points x_prev = st.x - (dt / st.dt_prev) * (st.x - st.x_prev);
-    Points x = st.x;
-    StepReport rep = integ.step(x, x_prev, dt);
-    while (!rep.converged || too_inaccurate(rep)) {
-      double smaller;
-      if (rep.converged) {  // adaptive: the error estimate exceeds the tolerance
-        ++st.rejected;
-        smaller = dt * step_factor(rep.error);
-        rep.message = "error estimate " + std::to_string(rep.error) + " above time.tolerance";
-      } else {
-        ++st.retries;
-        smaller = 0.5 * dt;
-        std::cerr << "\ncapsflow: step at t = " << st.t << " with dt = " << dt << " failed (" << rep.message
-                  << "); retrying with dt = " << smaller << "\n";
+    while (!finished) {
+      if (g_stop || (opt.stop_after_steps >= 0 && steps_this_run >= opt.stop_after_steps)) {
+        interrupted = true;
+        break;
       }
-      if (smaller < scene.dt * scene.dt_min_factor - 1e-15) {
-        checkpoint();
-        if (rep.converged)  // only the error control failed
-          throw Error("time.tolerance = " + std::to_string(scene.tolerance) + " cannot be met at t = " +
-                      std::to_string(st.t) + ": error estimate " + std::to_string(rep.error) + " with dt = " +
-                      std::to_string(dt) + " (smallest allowed: time.dt * time.dt_min_factor); last good state in " +
-                      ckpt_path);
-        throw Error("the run went unstable at t = " + std::to_string(st.t) + " (" + rep.message +
-                    ") even with dt = " + std::to_string(dt) + "; last good state in " + ckpt_path);
+      // the step: the controller's (or, for comparison, cut to the next output time), the last one
+      // clipped to end exactly at t_stop
+      double dt = st.dt;
+      if (opt.cut_steps) {
+        const double t_out = st.next_output * scene.output_every;
+        dt = std::min(st.dt, t_out - st.t);
+        if (dt < 1e-6 * scene.dt) dt = st.dt;
       }
-      dt = smaller;
-      st.dt = dt;
-      st.good_steps = 0;
-      x = st.x;
-      x_prev = st.x - (dt / st.dt_prev) * (st.x - st.x_prev);
-      rep = integ.step(x, x_prev, dt);
+      // x^{n-1} rescaled to this step's size for the extrapolated initial guess
+      Points x, x_prev;
+      StepReport rep;
+      bool exploding = false;
+      const auto attempt = [&](double h) {
+        x = st.x;
+        x_prev = st.x - (h / st.dt_prev) * (st.x - st.x_prev);
+        rep = integ.step(x, x_prev, h);
+        exploding = false;
+        if (rep.converged) {
+          const std::string p = step_problem(x, st.x, h, vmax);  // before the wall check
+          if (!p.empty()) {
+            rep.converged = false;
+            rep.message = p;
+            exploding = true;
+            x = st.x;
+          }
+        }
+      };
+      const auto landing = [&](double h) { return t_stop - st.t <= h * (1 + 1e-9); };
+      const auto clip = [&](double h) { return landing(h) && t_stop - st.t < h * (1 - 1e-9) ? t_stop - st.t : h; };
+      dt = clip(dt);
+      attempt(dt);
+      while (!rep.converged || too_inaccurate(rep)) {
+        double smaller;
+        if (rep.converged) {  // adaptive: the error estimate exceeds the tolerance
+          ++st.rejected;
+          smaller = dt * step_factor(rep.error);
+          rep.message = "error estimate " + std::to_string(rep.error) + " above time.tolerance";
+        } else {
+          ++st.retries;
+          smaller = 0.5 * dt;
+          std::cerr << "\ncapsflow: step at t = " << st.t << " with dt = " << dt << " failed (" << rep.message
+                    << "); retrying with dt = " << smaller << "\n";
+        }
+        if (smaller < scene.dt * scene.dt_min_factor - 1e-15) {
+          if (rep.converged)  // only the error control failed
+            throw RunFailure{"tolerance",
+                             "time.tolerance = " + std::to_string(scene.tolerance) + " cannot be met at t = " +
+                                 std::to_string(st.t) + ": error estimate " + std::to_string(rep.error) + " with dt = " +
+                                 std::to_string(dt) + " (smallest allowed: time.dt * time.dt_min_factor)",
+                             "raise time.tolerance or lower time.dt_min_factor"};
+          throw RunFailure{exploding ? "exploding state" : "step failed",
+                           "the run went unstable at t = " + std::to_string(st.t) + " (" + rep.message +
+                               ") even with dt = " + std::to_string(dt) +
+                               " (smallest allowed: time.dt * time.dt_min_factor)",
+                           hint_unstable};
+        }
+        dt = clip(smaller);
+        st.dt = smaller;
+        st.good_steps = 0;
+        attempt(dt);
+      }
+      try {
+        check_wall_clearance(grid, x, "capsule node");
+      } catch (const Error& e) {
+        throw RunFailure{"wall", std::string("at t = ") + std::to_string(st.t + dt) + ": " + e.what(),
+                         "the capsule reached the wall: a larger flow.box, or a smaller G or t_end"};
+      }
+      const bool clipped = dt < st.dt * (1 - 1e-9);
+      const bool last = landing(dt);
+      flow.commit();  // the last solve of an accepted step is at its final state
+      if (vcorr) st.volume_corrected += vcorr->apply(x);
+      const double t0 = st.t;
+      st.x_prev = st.x;
+      st.x = x;
+      st.dt_prev = dt;
+      st.t = last && clipped ? t_stop : st.t + dt;  // the clipped last step lands exactly
+      dense.push(st.t, st.x);
+      ++st.step;
+      ++steps_this_run;
+      st.fluid_solves += rep.fluid_solves;
+      st.newton += rep.newton;
+      st.krylov += rep.krylov;
+      step_newton = rep.newton;
+      step_krylov = rep.krylov;
+      step_solves = rep.fluid_solves;
+      last_residual = rep.residual;
+      last_error = rep.error;
+      if (scene.adaptive) {
+        // a clipped step (the last one, or cut to an output time) does not shrink the controller's step
+        if (rep.error >= 0) {
+          const double f = step_factor(rep.error);
+          if (!(clipped && f >= 1)) st.dt = std::clamp(dt * f, scene.dt * scene.dt_min_factor, scene.dt_max);
+        }
+      } else if (++st.good_steps >= 10 && st.dt < scene.dt) {  // recover the nominal step after a retry
+        st.dt = std::min(scene.dt, 2 * st.dt);
+        st.good_steps = 0;
+      }
+      // the output times in (t0, t]: from the dense-output interpolant (the end state itself at t)
+      for (;;) {
+        const double t_out = st.next_output * scene.output_every;
+        if (t_out > st.t + 1e-9 * dt || t_out > t_stop + 1e-9 * dt) break;
+        const bool at_end = std::abs(t_out - st.t) <= 1e-9 * dt;
+        const CapsuleReport r =
+            output(t_out, at_end ? st.x : dense.at(std::max(t0, t_out)), vtk_stride > 0 && st.next_output % vtk_stride == 0);
+        ++st.next_output;
+        if (checks.fatal())
+          throw RunFailure{"non-finite", checks.last_message(),
+                           "the state is broken (inverted or degenerate elements); " + hint_unstable, false};
+        if (opt.strict && checks.failed())
+          throw RunFailure{"check", checks.last_message() + " (--strict)",
+                           "relax the [checks] threshold named, or improve the run (finer grid, smaller dt, volume correction)"};
+        // a refreshed line on a terminal; in a log, one line per tenth of the run
+        const long tenth = std::lround(10.0 * t_out / t_stop);
+        if (opt.progress && (tty || tenth != last_tenth)) {
+          last_tenth = tenth;
+          const double el = wall.seconds();
+          const double done = t_out / t_stop;
+          std::fprintf(stderr, tty ? "\r  t = %7.3f / %g" : "  t = %7.3f / %g   D = %.4f  theta/pi = %.4f  dV/V = %+.1e  newton %ld krylov %ld  solves/step %.1f  ETA %s   ",
+                       t_out, t_stop, r.D_xz, phase.state().theta / M_PI, r.volume_change, step_newton, step_krylov,
+                       double(st.fluid_solves) / double(std::max(1L, st.step)),
+                       fmt_time(done > 0 ? el / done * (1 - done) : 0).c_str());
+          if (!tty) std::fputc('\n', stderr);
+          std::fflush(stderr);
+        }
+      }
+      finished = last;
+      if (st.step % scene.checkpoint_every == 0) checkpoint();
     }
-    flow.commit();  // the last solve of an accepted step is at its final state
-    if (vcorr) st.volume_corrected += vcorr->apply(x);
-    st.x_prev = st.x;
-    st.x = x;
-    st.dt_prev = dt;
-    st.t += dt;
-    ++st.step;
-    st.fluid_solves += rep.fluid_solves;
-    st.newton += rep.newton;
-    st.krylov += rep.krylov;
-    step_newton = rep.newton;
-    step_krylov = rep.krylov;
-    step_solves = rep.fluid_solves;
-    last_residual = rep.residual;
-    last_error = rep.error;
-    if (scene.adaptive) {
-      // a step cut short to land on an output time does not shrink the controller's step
-      if (rep.error >= 0) {
-        const double f = step_factor(rep.error);
-        const bool clipped = dt < st.dt * (1 - 1e-9);
-        if (!(clipped && f >= 1)) st.dt = std::clamp(dt * f, scene.dt * scene.dt_min_factor, scene.dt_max);
-      }
-    } else if (++st.good_steps >= 10 && st.dt < scene.dt) {  // recover the nominal step after a retry
-      st.dt = std::min(scene.dt, 2 * st.dt);
-      st.good_steps = 0;
-    }
-    check_wall_clearance(grid, st.x, "capsule node");
-    const bool at_output = std::abs(st.t - t_out) < 1e-9 * scene.dt + 1e-12 || st.t > t_out;
-    if (at_output) {
-      const double vtk_every = scene.vtk_every;
-      const bool vtk = vtk_every > 0 &&
-                       std::abs(st.t / vtk_every - std::round(st.t / vtk_every)) < 1e-6 * scene.output_every / vtk_every;
-      const CapsuleReport r = output(vtk);
-      ++st.next_output;
-      // a refreshed line on a terminal; in a log, one line per tenth of the run
-      const long tenth = std::lround(10.0 * st.t / t_stop);
-      if (opt.progress && (tty || tenth != last_tenth)) {
-        last_tenth = tenth;
-        const double el = wall.seconds();
-        const double done = (st.t - (opt.resume ? 0 : 0)) / t_stop;
-        std::fprintf(stderr, tty ? "\r  t = %7.3f / %g" : "  t = %7.3f / %g   D = %.4f  theta/pi = %.4f  dV/V = %+.1e  newton %ld krylov %ld  solves/step %.1f  ETA %s   ",
-                     st.t, t_stop, r.D_xz, phase.state().theta / M_PI, r.volume_change, step_newton, step_krylov,
-                     double(st.fluid_solves) / double(std::max(1L, st.step)),
-                     fmt_time(done > 0 ? el / done * (1 - done) : 0).c_str());
-        if (!tty) std::fputc('\n', stderr);
-        std::fflush(stderr);
-      }
-    }
-    if (st.step % scene.checkpoint_every == 0) checkpoint();
+  } catch (const RunFailure& f) {
+    if (f.checkpoint_current) checkpoint();
+    summary("failed", &f);
+    if (opt.progress && tty) std::fprintf(stderr, "\n");
+    throw Error(f.message + "; " + f.hint + ". Last good state (t = " + std::to_string(last_checkpoint_t) + ") in " +
+                ckpt_path + ", the failure in " + (dir / "summary.json").string());
+  } catch (const Error& e) {  // e.g. a factorisation that failed: the run still says what happened
+    const RunFailure f{"error", e.what(), "see the message", true};
+    checkpoint();
+    summary("failed", &f);
+    throw;
   }
   checkpoint();
-  if (opt.progress && tty) std::fprintf(stderr, "\n");
-
-  // ---- summary ----
-  const CapsuleReport fin = diag.measure(st.x, true);
-  double Dsum = 0, thsum = 0, maxdv = 0;
-  int cnt = 0;
-  for (const auto& l : rows) {
-    std::stringstream ss(l);
-    std::string tok;
-    std::vector<double> v;
-    while (std::getline(ss, tok, ',')) v.push_back(std::stod(tok));
-    maxdv = std::max(maxdv, std::abs(v[5]));
-    if (v[0] >= 0.8 * st.t) Dsum += v[1], thsum += v[2], ++cnt;
+  if (interrupted) {
+    summary("interrupted", nullptr);
+    throw Error("interrupted at t = " + std::to_string(st.t) + ": checkpoint written to " + ckpt_path +
+                " (continue with --resume)");
   }
-  nlohmann::json s;
-  s["scene"] = scene.source;
-  s["shape"] = scene.shape;
-  s["law"] = scene.law;
-  s["G"] = scene.G;
-  s["lambda"] = scene.lambda;
-  s["Re"] = scene.Re;
-  s["scheme"] = scene.scheme;
-  s["grid"] = scene.n;
-  s["nodes"] = mesh.num_nodes();
-  s["elements"] = mesh.num_elements();
-  s["integrator"] = scene.integrator;
-  s["dt"] = scene.dt;
-  s["t"] = st.t;
-  s["steps"] = st.step;
-  s["retries"] = st.retries;
-  s["adaptive"] = scene.adaptive;
-  s["rejected"] = st.rejected;
-  s["mean_dt"] = st.step > 0 ? st.t / double(st.step) : 0.0;
-  s["final"] = {{"D_xz", fin.D_xz}, {"theta", phase.state().theta}, {"volume_change", fin.volume_change},
-                {"area_change", fin.area_change}, {"min_angle_deg", fin.quality.min_angle_deg},
-                {"max_aspect_ratio", fin.quality.max_aspect_ratio}};
-  s["steady"] = {{"D_xz", cnt ? Dsum / cnt : fin.D_xz}, {"theta", cnt ? thsum / cnt : phase.state().theta},
-                 {"window", "mean over the last 20% of the run"}};
-  s["max_abs_volume_change"] = maxdv;
-  s["volume_correction"] = scene.volume_correction;
-  s["volume_corrected"] = st.volume_corrected;  // the leak the correction removed (relative, summed)
-  s["cost"] = {{"wall_seconds", wall0 + wall.seconds()},
-               {"fluid_solves", st.fluid_solves},
-               {"fluid_solves_per_step", double(st.fluid_solves) / double(std::max(1L, st.step))},
-               {"newton_per_step", double(st.newton) / double(std::max(1L, st.step))},
-               {"krylov_per_step", double(st.krylov) / double(std::max(1L, st.step))},
-               {"self_mobility", integ.self_mobility()},
-               {"last_residual", last_residual}};
-  write_atomic((dir / "summary.json").string(), s.dump(2) + "\n");
-  return s;
+  // the final state is always in the time series (not in the checkpoint's rows: a resumed run
+  // continues past it)
+  if (rows.empty() || series.back().t < st.t - 1e-9 * st.dt_prev)
+    output(st.t, st.x, vtk_stride > 0 && st.t >= scene.t_end - 1e-12);
+  if (opt.progress && tty) std::fprintf(stderr, "\n");
+  return summary(t_stop < scene.t_end ? "stopped" : "completed", nullptr);
 }
+
 
 }  // namespace capsflow::coupling

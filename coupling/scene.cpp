@@ -1,15 +1,19 @@
 #include "coupling/scene.hpp"
 
 #include <charconv>
+#include <climits>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include <toml++/toml.h>
 
 #include "common/error.hpp"
+#include "common/validate.hpp"
 
 namespace capsflow::coupling {
 
@@ -26,8 +30,10 @@ T get(const toml::node& n, const std::string& where) {
     if (n.is_boolean()) return *n.value<bool>();
     throw Error(where + ": expected true or false");
   } else if constexpr (std::is_same_v<T, int>) {
-    if (n.is_integer()) return static_cast<int>(*n.value<int64_t>());
-    throw Error(where + ": expected an integer");
+    if (!n.is_integer()) throw Error(where + ": expected an integer");
+    const int64_t v = *n.value_exact<int64_t>();
+    check::int_range(where, v, INT_MIN, INT_MAX);
+    return static_cast<int>(v);
   } else {
     if (auto v = n.value<double>()) return *v;
     throw Error(where + ": expected a number");
@@ -73,6 +79,15 @@ const std::map<std::string, std::map<std::string, Setter>>& keys() {
         {"adaptive", field(&Scene::adaptive)},
         {"tolerance", field(&Scene::tolerance)},
         {"dt_max", field(&Scene::dt_max)}}},
+      {"checks",
+       {{"volume_change", field(&Scene::max_volume_change)},
+        {"area_change", field(&Scene::max_area_change)},
+        {"min_angle_deg", field(&Scene::min_angle_deg)},
+        {"aspect_ratio", field(&Scene::max_aspect_ratio)},
+        {"energy_growth", field(&Scene::energy_growth)},
+        {"max_speed", field(&Scene::max_speed)},
+        {"steady_window", field(&Scene::steady_window)},
+        {"steady_tol", field(&Scene::steady_tol)}}},
   };
   return k;
 }
@@ -95,7 +110,8 @@ Scene parse_scene(const std::string& text, const std::string& source) {
   for (const auto& [section, node] : tbl) {
     const std::string sec(section.str());
     auto it = keys().find(sec);
-    if (it == keys().end()) throw Error(at(source, node) + ": unknown section [" + sec + "] (expected capsule, shell, flow, time)");
+    if (it == keys().end())
+      throw Error(at(source, node) + ": unknown section [" + sec + "] (expected capsule, shell, flow, time, checks)");
     const toml::table* t = node.as_table();
     if (!t) throw Error(at(source, node) + ": '" + sec + "' must be a table [" + sec + "]");
     for (const auto& [key, value] : *t) {
@@ -104,6 +120,7 @@ Scene parse_scene(const std::string& text, const std::string& source) {
       const std::string where = at(source, value) + ": " + sec + "." + k;
       if (kt == it->second.end()) throw Error(where + ": unknown key");
       kt->second(s, value, where);
+      s.origin[sec + "." + k] = at(source, value);
     }
   }
   validate(s);
@@ -111,22 +128,35 @@ Scene parse_scene(const std::string& text, const std::string& source) {
 }
 
 namespace {
+// A bare word for a string key (--set shell.law=skalak) is taken as that string.
+bool bare_word(const std::string& v) {
+  static const std::regex word("[A-Za-z][A-Za-z0-9_.+/-]*");
+  return std::regex_match(v, word) && v != "true" && v != "false" && v != "inf" && v != "nan";
+}
+
 void set_key(Scene& s, const std::string& assignment) {
   const auto eq = assignment.find('='), dot = assignment.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq)
     throw Error("--set '" + assignment + "': expected section.key=value");
   const std::string sec = assignment.substr(0, dot), key = assignment.substr(dot + 1, eq - dot - 1);
   auto it = keys().find(sec);
-  if (it == keys().end()) throw Error("--set '" + assignment + "': unknown section '" + sec + "'");
+  if (it == keys().end())
+    throw Error("--set '" + assignment + "': unknown section '" + sec + "' (expected capsule, shell, flow, time, checks)");
   auto kt = it->second.find(key);
   if (kt == it->second.end()) throw Error("--set '" + assignment + "': unknown key " + sec + "." + key);
+  const std::string value = assignment.substr(eq + 1);
   toml::table t;
   try {
-    t = toml::parse("v = " + assignment.substr(eq + 1), std::string("--set"));
+    t = toml::parse("v = " + value, std::string("--set"));
   } catch (const toml::parse_error& e) {
-    throw Error("--set '" + assignment + "': bad value (" + std::string(e.description()) + ")");
+    if (!bare_word(value))
+      throw Error("--set " + sec + "." + key + ": cannot read the value '" + value +
+                  "' (a number, true/false, or a string such as \"skalak\"; TOML says: " + std::string(e.description()) + ")");
+    t = toml::table{{"v", value}};
   }
+  if (t.size() != 1 || !t.get("v")) throw Error("--set " + sec + "." + key + ": cannot read the value '" + value + "'");
   kt->second(s, *t.get("v"), "--set " + sec + "." + key);
+  s.origin[sec + "." + key] = "--set";
 }
 }  // namespace
 
@@ -141,54 +171,89 @@ void apply_overrides(Scene& s, const std::vector<std::string>& assignments) {
 }
 
 Scene load_scene(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw Error(path, 0, "is a directory, not a scene file");
   std::ifstream in(path);
   if (!in) throw Error(path, 0, "cannot open scene file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_scene(ss.str(), path);
+  if (in.bad()) throw Error(path, 0, "cannot read scene file");
+  Scene s = parse_scene(ss.str(), path);
+  // a relative mesh file in a scene file is relative to that file
+  if (!s.mesh_file.empty() && fs::path(s.mesh_file).is_relative())
+    s.mesh_file = (fs::path(path).parent_path() / s.mesh_file).lexically_normal().string();
+  return s;
 }
 
 void validate(const Scene& s) {
-  auto bad = [&](const std::string& key, const std::string& why) { throw Error(s.source + ": " + key + ": " + why); };
+  // the key and where its value came from
+  auto where = [&](const std::string& key) {
+    auto it = s.origin.find(key);
+    if (it == s.origin.end()) return s.source + ": " + key + " (default)";
+    return it->second == "--set" ? "--set " + key : it->second + ": " + key;
+  };
+  auto bad = [&](const std::string& key, const std::string& why) { throw Error(where(key) + ": " + why); };
+  auto positive = [&](const std::string& key, double v) { check::positive(where(key), v); };
+  auto range = [&](const std::string& key, double v, double lo, double hi, bool lo_open = false, bool hi_open = false) {
+    check::in_range(where(key), v, lo, hi, lo_open, hi_open);
+  };
   if (s.shape != "sphere" && s.shape != "spheroid" && s.shape != "biconcave")
     bad("capsule.shape", "expected sphere, spheroid or biconcave, got '" + s.shape + "'");
-  if (!(s.ratio > 0 && s.ratio <= 1)) bad("capsule.ratio", "must be in (0, 1]");
-  if (s.base != "octa" && s.base != "icosa") bad("capsule.base", "expected octa or icosa");
-  if (s.refine < 0 || s.refine > 6) bad("capsule.refine", "must be between 0 and 6");
+  range("capsule.ratio", s.ratio, 0, 1, true);
+  if (s.base != "octa" && s.base != "icosa") bad("capsule.base", "expected octa or icosa, got '" + s.base + "'");
+  check::int_range(where("capsule.refine"), s.refine, 0, 6);
+  check::finite(where("capsule.theta0"), s.theta0);
   if (s.law != "neo-hookean" && s.law != "skalak" && s.law != "mooney-rivlin")
     bad("shell.law", "expected neo-hookean, skalak or mooney-rivlin, got '" + s.law + "'");
-  if (!(s.G > 0)) bad("shell.G", "must be positive");
-  if (!(s.thickness > 0 && s.thickness < 0.5)) bad("shell.thickness", "must be in (0, 0.5)");
-  if (!(s.c11 > 0)) bad("shell.c11", "must be positive");
-  if (!(s.c2_ratio >= 0)) bad("shell.c2_ratio", "must be >= 0");
-  if (s.layers != 1 && s.layers != 3 && s.layers != 5) bad("shell.layers", "must be 1, 3 or 5");
-  if (s.force != "nodal" && s.force != "paper") bad("shell.force", "expected nodal or paper");
-  if (!(s.lambda > 0)) bad("flow.lambda", "must be positive");
-  if (!(s.Re >= 0)) bad("flow.Re", "must be >= 0");
-  if (s.n < 8 || s.n > 512) bad("flow.n", "must be between 8 and 512");
-  if (!(s.box > 2.5)) bad("flow.box", "must exceed 2.5 (the capsule must clear the walls)");
+  positive("shell.G", s.G);
+  range("shell.thickness", s.thickness, 0, 0.5, true, true);
+  positive("shell.c11", s.c11);
+  check::non_negative(where("shell.c2_ratio"), s.c2_ratio);
+  if (s.layers != 1 && s.layers != 3 && s.layers != 5) bad("shell.layers", "must be 1, 3 or 5, got " + std::to_string(s.layers));
+  if (s.force != "nodal" && s.force != "paper") bad("shell.force", "expected nodal or paper, got '" + s.force + "'");
+  range("flow.lambda", s.lambda, 0, 1e4, true);
+  range("flow.Re", s.Re, 0, 100);  // explicit advection
+  check::int_range(where("flow.n"), s.n, 8, 512);
+  range("flow.box", s.box, 2.5, 1e3, true);  // the capsule (radius 1) must clear the walls
   if (s.integrator != "euler" && s.integrator != "rk2" && s.integrator != "jfnk" && s.integrator != "preconditioned")
-    bad("time.integrator", "expected euler, rk2, jfnk or preconditioned");
-  if (!(s.dt > 0)) bad("time.dt", "must be positive");
-  if (!(s.t_end > 0)) bad("time.t_end", "must be positive");
-  if (!(s.output_every > 0)) bad("time.output_every", "must be positive");
-  if (!(s.vtk_every >= 0)) bad("time.vtk_every", "must be >= 0");
-  if (s.checkpoint_every < 1) bad("time.checkpoint_every", "must be >= 1");
-  if (!(s.newton_tol > 0)) bad("time.newton_tol", "must be positive");
-  if (!(s.krylov_rtol > 0 && s.krylov_rtol < 1)) bad("time.krylov_rtol", "must be in (0, 1)");
-  if (s.refresh_every < 1) bad("time.refresh_every", "must be >= 1");
-  if (!(s.dt_min_factor > 0 && s.dt_min_factor <= 1)) bad("time.dt_min_factor", "must be in (0, 1]");
+    bad("time.integrator", "expected euler, rk2, jfnk or preconditioned, got '" + s.integrator + "'");
+  positive("time.dt", s.dt);
+  positive("time.t_end", s.t_end);
+  if (s.t_end / s.dt > 1e9) bad("time.dt", "t_end / dt = " + check::show(s.t_end / s.dt) + " steps (more than 1e9)");
+  positive("time.output_every", s.output_every);
+  if (s.t_end / s.output_every > 1e7)
+    bad("time.output_every", "t_end / output_every = " + check::show(s.t_end / s.output_every) + " outputs (more than 1e7)");
+  check::non_negative(where("time.vtk_every"), s.vtk_every);
+  if (s.vtk_every > 0) {
+    const double k = s.vtk_every / s.output_every;
+    if (!(k >= 1 - 1e-9) || std::abs(k - std::round(k)) > 1e-6)
+      bad("time.vtk_every", "must be a multiple of time.output_every = " + check::show(s.output_every) + " (or 0), got " +
+                                check::show(s.vtk_every));
+  }
+  check::int_range(where("time.checkpoint_every"), s.checkpoint_every, 1, INT_MAX);
+  positive("time.newton_tol", s.newton_tol);
+  range("time.krylov_rtol", s.krylov_rtol, 0, 1, true, true);
+  check::int_range(where("time.refresh_every"), s.refresh_every, 1, INT_MAX);
+  range("time.dt_min_factor", s.dt_min_factor, 0, 1, true);
   if (s.adaptive && s.integrator == "euler")
     bad("time.adaptive", "needs an error estimate: use rk2, jfnk or preconditioned (euler has none)");
-  if (!(s.tolerance > 0)) bad("time.tolerance", "must be positive");
-  if (!(s.dt_max > 0)) bad("time.dt_max", "must be positive");
-  if (s.adaptive && s.dt_max < s.dt) bad("time.dt_max", "must be >= time.dt");
+  positive("time.tolerance", s.tolerance);
+  positive("time.dt_max", s.dt_max);
+  if (s.adaptive && s.dt_max < s.dt) bad("time.dt_max", "must be >= time.dt = " + check::show(s.dt) + ", got " + check::show(s.dt_max));
   if (s.Re > 0 && s.integrator == "preconditioned")
     bad("time.integrator", "the preconditioned integrator needs Re = 0 (use jfnk, euler or rk2 at finite Re)");
-  if (s.Re > 100) bad("flow.Re", "must be <= 100 (explicit advection)");
-  if (s.scheme != "fast" && s.scheme != "paper") bad("flow.scheme", "expected fast or paper");
+  if (s.scheme != "fast" && s.scheme != "paper") bad("flow.scheme", "expected fast or paper, got '" + s.scheme + "'");
   if (s.scheme == "paper" && !(s.Re > 0)) bad("flow.scheme", "the paper's projection scheme needs Re > 0 (it uses rho/dt)");
   if (s.scheme == "paper" && s.integrator == "preconditioned") bad("time.integrator", "use jfnk with the paper's scheme");
+  positive("checks.volume_change", s.max_volume_change);
+  positive("checks.area_change", s.max_area_change);
+  range("checks.min_angle_deg", s.min_angle_deg, 0, 60, false, true);
+  range("checks.aspect_ratio", s.max_aspect_ratio, 1, 1e6);
+  range("checks.energy_growth", s.energy_growth, 1, 1e12, true);
+  check::non_negative(where("checks.max_speed"), s.max_speed);
+  range("checks.steady_window", s.steady_window, 0, 1, true);
+  positive("checks.steady_tol", s.steady_tol);
 }
 
 namespace {
@@ -211,8 +276,44 @@ std::string scene_to_toml(const Scene& s) {
     << "\noutput_every = " << num(s.output_every) << "\nvtk_every = " << num(s.vtk_every) << "\ncheckpoint_every = " << s.checkpoint_every
     << "\nnewton_tol = " << num(s.newton_tol) << "\nkrylov_rtol = " << num(s.krylov_rtol) << "\nrefresh_every = " << s.refresh_every
     << "\ndt_min_factor = " << num(s.dt_min_factor) << "\nvolume_correction = " << (s.volume_correction ? "true" : "false")
-    << "\nadaptive = " << (s.adaptive ? "true" : "false") << "\ntolerance = " << num(s.tolerance) << "\ndt_max = " << num(s.dt_max) << "\n";
+    << "\nadaptive = " << (s.adaptive ? "true" : "false") << "\ntolerance = " << num(s.tolerance) << "\ndt_max = " << num(s.dt_max)
+    << "\n\n[checks]\nvolume_change = " << num(s.max_volume_change) << "\narea_change = " << num(s.max_area_change)
+    << "\nmin_angle_deg = " << num(s.min_angle_deg) << "\naspect_ratio = " << num(s.max_aspect_ratio)
+    << "\nenergy_growth = " << num(s.energy_growth) << "\nmax_speed = " << num(s.max_speed)
+    << "\nsteady_window = " << num(s.steady_window) << "\nsteady_tol = " << num(s.steady_tol) << "\n";
   return o.str();
+}
+
+std::vector<std::pair<std::string, std::string>> scene_values(const Scene& s) {
+  // scene_to_toml writes one "key = value" line per key under its [section]
+  std::vector<std::pair<std::string, std::string>> v;
+  std::istringstream in(scene_to_toml(s));
+  std::string line, sec;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (line[0] == '[') {
+      sec = line.substr(1, line.find(']') - 1);
+      continue;
+    }
+    const auto eq = line.find(" = ");
+    if (eq != std::string::npos) v.emplace_back(sec + "." + line.substr(0, eq), line.substr(eq + 3));
+  }
+  return v;
+}
+
+KeyKind key_kind(const std::string& k) {
+  const std::string sec = k.substr(0, k.find('.'));
+  if (sec == "capsule" || sec == "shell" || sec == "flow") return KeyKind::Physics;
+  if (sec == "checks" || k == "time.t_end") return KeyKind::Free;
+  if (k == "time.output_every" || k == "time.vtk_every" || k == "time.checkpoint_every") return KeyKind::Output;
+  return KeyKind::Time;
+}
+
+std::string physics_text(const Scene& s) {
+  std::string o;
+  for (const auto& [k, v] : scene_values(s))
+    if (key_kind(k) == KeyKind::Physics && k != "capsule.mesh_file") o += k + " = " + v + "\n";
+  return o;
 }
 
 }  // namespace capsflow::coupling

@@ -3,7 +3,11 @@
 // neo-Hookean sphere, h = 0.02a, box 10a with walls at z = +-5a, lambda = 1); unknown keys and
 // impossible values are errors naming the file, line and key. Units: a = 1 (equal-volume radius),
 // shear rate 1, external viscosity 1; G = mu gammadot a / (E h) (72) sets E = 1 / (G h).
+// Every number must be finite; messages name the key and where its value came from (the file
+// and line, or --set). A relative capsule.mesh_file in a file is relative to that file.
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace capsflow::coupling {
@@ -46,6 +50,18 @@ struct Scene {
   bool adaptive = false;            // adapt dt to the local error estimate (rk2, jfnk, preconditioned)
   double tolerance = 1e-4;          // local error per step [a] for adaptive steps
   double dt_max = 0.2;              // largest adaptive step
+  // [checks] run validity (coupling/run_checks.hpp): thresholds checked at each output
+  double max_volume_change = 0.01;  // |V - V0| / V0
+  double max_area_change = 0.5;     // |A - A0| / A0 (area changes with the shape: a bound on absurd stretch)
+  double min_angle_deg = 10;        // smallest angle of a vertex triangle
+  double max_aspect_ratio = 10;     // largest aspect ratio of a vertex triangle (1 = equilateral)
+  double energy_growth = 10;        // largest factor of the elastic energy between two outputs
+  double max_speed = 0;             // marker speed of an exploding step (checked each step); 0 = 2 x wall speed
+  double steady_window = 0.2;       // the steady value: over this last fraction of the run
+  double steady_tol = 0.01;         // steady if (max - min) of D_xz over the window <= this x mean
+
+  // where each key's value came from ("file:line" or "--set"), for messages
+  std::map<std::string, std::string> origin;
 };
 
 Scene load_scene(const std::string& path);
@@ -55,6 +71,17 @@ std::string scene_to_toml(const Scene& s);
 void apply_override(Scene& s, const std::string& assignment);
 // Applies several and validates once at the end (so their order does not matter).
 void apply_overrides(Scene& s, const std::vector<std::string>& assignments);
-void validate(const Scene& s);  // throws capsflow::Error naming the key
+void validate(const Scene& s);  // throws capsflow::Error naming the key and its origin
+
+// Every key of the scene as ("section.key", value as TOML text), in scene_to_toml's order.
+std::vector<std::pair<std::string, std::string>> scene_values(const Scene& s);
+// What a key is for resuming a run: Physics (capsule, shell, flow: the run is another run if it
+// changes), Time (the time integration: changes allowed with --force), Output (output and
+// checkpoint intervals: allowed with --force), Free (t_end and [checks]: always allowed).
+enum class KeyKind { Physics, Time, Output, Free };
+KeyKind key_kind(const std::string& section_key);
+// The physics and discretisation keys as canonical text (capsule.mesh_file left out: the run
+// fingerprints the mesh itself).
+std::string physics_text(const Scene& s);
 
 }  // namespace capsflow::coupling

@@ -187,7 +187,15 @@ TEST_CASE("adaptive steps: fewer steps than the fixed step of equal accuracy, re
                            << ", max position difference to dt = 0.0025: " << err);
   CHECK(double(sa["mean_dt"]) > 2 * s.dt);  // the controller grew the step
   CHECK(err < 1e-3);                        // and kept the accumulated error near the tolerance scale
-  CHECK((run_split(s, b, 0.25) - xa).cwiseAbs().maxCoeff() == 0.0);
+  {  // interrupted (as by Ctrl-C) after 7 steps and resumed: bit for bit
+    RunOptions o = quiet(b);
+    o.stop_after_steps = 7;
+    CHECK_THROWS_WITH_AS(run_capsule(s, o), doctest::Contains("interrupted"), Error);
+    o.stop_after_steps = -1;
+    o.resume = true;
+    run_capsule(s, o);
+    CHECK((checkpoint_positions(b + "/checkpoint.bin") - xa).cwiseAbs().maxCoeff() == 0.0);
+  }
   // an impossible tolerance stops the run with a message naming it (and a checkpoint)
   Scene strict = s;
   strict.tolerance = 1e-14;

@@ -33,7 +33,7 @@ TEST_CASE("bad scenes give errors naming file, line and key") {
   CHECK_THROWS_WITH_AS(parse_scene("[fluid]\nn = 3\n", "bad.toml"), doctest::Contains("unknown section [fluid]"), Error);
   CHECK_THROWS_WITH_AS(parse_scene("[flow]\nn = \"many\"\n", "bad.toml"), doctest::Contains("flow.n: expected an integer"),
                        Error);
-  CHECK_THROWS_WITH_AS(parse_scene("[shell]\nG = -1\n", "bad.toml"), doctest::Contains("shell.G: must be positive"), Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[shell]\nG = -1\n", "bad.toml"), doctest::Contains("bad.toml:2: shell.G: must be a finite number > 0, got -1"), Error);
   CHECK_THROWS_WITH_AS(parse_scene("[time]\nintegrator = \"leapfrog\"\n", "bad.toml"), doctest::Contains("time.integrator"),
                        Error);
   CHECK_THROWS_WITH_AS(parse_scene("[shell\nG = 1\n", "bad.toml"), doctest::Contains("bad.toml:1"), Error);
