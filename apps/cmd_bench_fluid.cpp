@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command.hpp"
+#include "apps/option_checks.hpp"
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "common/timer.hpp"
@@ -169,12 +170,12 @@ void run(const Args& a) {
 RegisterCommand reg("bench fluid", "fluid solver run times vs N (Stokes FFT, variable-mu Krylov, paper's scheme)",
                     [](CLI::App& sub) {
                       static Args a;
-                      sub.add_option("--n", a.n, "grid sizes N (N^3 cells)")->delimiter(',');
+                      sub.add_option("--n", a.n, "grid sizes N (N^3 cells)")->check(CLI::Range(8, 512))->delimiter(',');
                       sub.add_option("--scheme", a.schemes, "stokes, stokes-varmu, paper, poisson")->delimiter(',');
-                      sub.add_option("--threads", a.threads, "thread counts")->delimiter(',');
-                      sub.add_option("--repeats", a.repeats, "timed repeats (median)");
-                      sub.add_option("--lambda", a.lambda, "viscosity ratio for stokes-varmu and paper");
-                      sub.add_option("--steady-max", a.steady_max, "largest N for the paper scheme's time to steady state");
+                      sub.add_option("--threads", a.threads, "thread counts")->check(CLI::Range(1, 256))->delimiter(',');
+                      sub.add_option("--repeats", a.repeats, "timed repeats (median)")->check(CLI::Range(1, 100000));
+                      sub.add_option("--lambda", a.lambda, "viscosity ratio for stokes-varmu and paper")->check(option_checks::range(0, 1e4, true));
+                      sub.add_option("--steady-max", a.steady_max, "largest N for the paper scheme's time to steady state")->check(CLI::NonNegativeNumber);
                       sub.add_flag("--json", a.json, "print JSON");
                       sub.add_option("--out", a.out, "directory for bench_fluid.csv and bench_fluid.json");
                       sub.callback([] { run(a); });

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command.hpp"
+#include "apps/option_checks.hpp"
 #include "common/error.hpp"
 #include "coupling/capsule_run.hpp"
 
@@ -191,13 +192,13 @@ const RegisterCommand reg("bench shear", "cost against accuracy per integrator a
   auto a = std::make_shared<Args>();
   sub.add_option("--scene", a->scene, "scene file")->capture_default_str();
   sub.add_option("--set", a->overrides, "override a scene key: section.key=value");
-  sub.add_option("--t-end", a->t_end, "simulated time per run")->capture_default_str();
-  sub.add_option("--dt-G", a->dt_G, "G values of the stable-dt search")->delimiter(',')->capture_default_str();
+  sub.add_option("--t-end", a->t_end, "simulated time per run")->check(option_checks::positive())->capture_default_str();
+  sub.add_option("--dt-G", a->dt_G, "G values of the stable-dt search")->check(option_checks::positive())->delimiter(',')->capture_default_str();
   sub.add_option("--out", a->out, "scratch directory for the runs")->capture_default_str();
-  sub.add_option("--accuracy", a->accuracy, "D error that counts as equal accuracy")->capture_default_str();
-  sub.add_option("--tolerance", a->tolerance, "local error tolerance of the adaptive runs")->capture_default_str();
-  sub.add_option("--dt-start", a->dt_start, "first dt of the stable-dt search (doubled)")->capture_default_str();
-  sub.add_option("--dt-search-t", a->dt_search_t, "simulated time per run of the stable-dt search")->capture_default_str();
+  sub.add_option("--accuracy", a->accuracy, "D error that counts as equal accuracy")->check(option_checks::positive())->capture_default_str();
+  sub.add_option("--tolerance", a->tolerance, "local error tolerance of the adaptive runs")->check(option_checks::positive())->capture_default_str();
+  sub.add_option("--dt-start", a->dt_start, "first dt of the stable-dt search (doubled)")->check(option_checks::positive())->capture_default_str();
+  sub.add_option("--dt-search-t", a->dt_search_t, "simulated time per run of the stable-dt search")->check(option_checks::positive())->capture_default_str();
   sub.add_flag("--no-cost", a->no_cost, "skip the cost/accuracy table (stable-dt search only)");
   sub.add_flag("--no-dt-search", a->no_dt_search, "skip the stable-dt search");
   sub.add_flag("--json", a->json, "print one JSON object");

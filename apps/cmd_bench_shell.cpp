@@ -18,6 +18,7 @@
 #endif
 
 #include "apps/command.hpp"
+#include "apps/option_checks.hpp"
 #include "common/error.hpp"
 #include "common/timer.hpp"
 #include "meshes/sphere.hpp"
@@ -143,11 +144,11 @@ void run(const Args& a) {
 
 const RegisterCommand reg("bench shell", "time force, tangent and CHOLMOD solve of the shell", [](CLI::App& sub) {
   auto a = std::make_shared<Args>();
-  sub.add_option("--elements", a->elements, "sphere mesh size (8*4^K or 20*4^K)")->capture_default_str();
-  sub.add_option("--repeats", a->repeats, "repeats per measurement (median reported)")->capture_default_str();
-  sub.add_option("--threads", a->threads, "OpenMP thread counts")->delimiter(',')->capture_default_str();
-  sub.add_option("--quadrature", a->quadrature, "triangle rule degree")->capture_default_str();
-  sub.add_option("--layers", a->layers, "through-thickness points (1, 3, 5)")->capture_default_str();
+  sub.add_option("--elements", a->elements, "sphere mesh size (8*4^K or 20*4^K)")->check(CLI::Range(8, 100000000))->capture_default_str();
+  sub.add_option("--repeats", a->repeats, "repeats per measurement (median reported)")->check(CLI::Range(1, 100000))->capture_default_str();
+  sub.add_option("--threads", a->threads, "OpenMP thread counts")->check(CLI::Range(1, 256))->delimiter(',')->capture_default_str();
+  sub.add_option("--quadrature", a->quadrature, "triangle rule degree")->check(CLI::Range(1, 20))->capture_default_str();
+  sub.add_option("--layers", a->layers, "through-thickness points (1, 3, 5)")->check(CLI::IsMember({1, 3, 5}))->capture_default_str();
   sub.add_flag("--json", a->json, "print one JSON object");
   sub.add_flag("--quadrature-study", a->quadrature_study, "energy error and cost per triangle rule degree");
   sub.callback([a] { run(*a); });

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "apps/command.hpp"
+#include "apps/option_checks.hpp"
 #include "common/error.hpp"
 #include "verification/inflation/inflation.hpp"
 
@@ -73,22 +74,26 @@ void run(const InflateArgs& a) {
 const RegisterCommand reg("inflate", "inflation of a sphere against the closed form (paper §4.1)", [](CLI::App& sub) {
   auto a = std::make_shared<InflateArgs>();
   sub.add_option("--law", a->law, "mooney-rivlin | neo-hookean | skalak")->capture_default_str();
-  sub.add_option("--c1", a->c1, "Mooney-Rivlin c1")->capture_default_str();
-  sub.add_option("--c2", a->c2, "Mooney-Rivlin c2")->capture_default_str();
-  sub.add_option("--E", a->E, "Young's modulus (neo-hookean: c1 = E/6; skalak)");
-  sub.add_option("--c11", a->c11, "Skalak area-dilation ratio")->capture_default_str();
-  sub.add_option("--thickness", a->thickness, "shell thickness h-bar")->capture_default_str();
-  sub.add_option("--radius", a->radius, "undeformed radius R-bar")->capture_default_str();
+  sub.add_option("--c1", a->c1, "Mooney-Rivlin c1")->check(option_checks::non_negative())->capture_default_str();
+  sub.add_option("--c2", a->c2, "Mooney-Rivlin c2")->check(option_checks::non_negative())->capture_default_str();
+  sub.add_option("--E", a->E, "Young's modulus (neo-hookean: c1 = E/6; skalak)")->check(option_checks::positive());
+  sub.add_option("--c11", a->c11, "Skalak area-dilation ratio")->check(option_checks::positive())->capture_default_str();
+  sub.add_option("--thickness", a->thickness, "shell thickness h-bar")->check(option_checks::range(0, 0.5, true, true))->capture_default_str();
+  sub.add_option("--radius", a->radius, "undeformed radius R-bar")->check(option_checks::positive())->capture_default_str();
   sub.add_option("--meshes", a->meshes, "element counts (8*4^K octahedral, 20*4^K icosahedral)")
       ->delimiter(',')
+      ->check(CLI::Range(8, 100000000))
       ->capture_default_str();
   sub.add_option("--mode", a->mode, "radius (prescribed) | pressure | volume (Newton)")->capture_default_str();
-  sub.add_option("--gamma-max", a->gamma_max, "largest stretch R/R-bar")->capture_default_str();
-  sub.add_option("--steps", a->steps, "number of stretch values in (1, gamma-max]")->capture_default_str();
-  sub.add_option("--quadrature", a->quadrature, "triangle rule degree (1,2,4,5,6,...)")->capture_default_str();
-  sub.add_option("--layers", a->layers, "through-thickness Simpson points: 3, 5, or 1 (membrane)")
+  sub.add_option("--gamma-max", a->gamma_max, "largest stretch R/R-bar")->check(option_checks::range(1, 100, true))->capture_default_str();
+  sub.add_option("--steps", a->steps, "number of stretch values in (1, gamma-max]")->check(CLI::Range(1, 100000))->capture_default_str();
+  sub.add_option("--quadrature", a->quadrature, "triangle rule degree (1,2,4,5,6,...)")
+      ->check(CLI::Range(1, 20))
       ->capture_default_str();
-  sub.add_option("--rtol", a->rtol, "Newton tolerance (relative residual)")->capture_default_str();
+  sub.add_option("--layers", a->layers, "through-thickness Simpson points: 3, 5, or 1 (membrane)")
+      ->check(CLI::IsMember({1, 3, 5}))
+      ->capture_default_str();
+  sub.add_option("--rtol", a->rtol, "Newton tolerance (relative residual)")->check(option_checks::range(0, 1, true, true))->capture_default_str();
   sub.add_option("--basis", a->basis, "lagrange | pozrikidis")->capture_default_str();
   sub.add_option("--out", a->out, "output directory")->capture_default_str();
   sub.add_flag("--json", a->json, "print one JSON object on stdout");

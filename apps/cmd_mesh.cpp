@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command.hpp"
+#include "apps/option_checks.hpp"
 #include "common/error.hpp"
 #include "common/timer.hpp"
 #include "meshes/checks.hpp"
@@ -52,6 +53,13 @@ SurfaceMesh make(const MeshArgs& a, CLI::App& sub) {
   if (!std::isfinite(a.theta0)) throw Error("--theta0: must be a finite angle in radians");
   if (sub.count("--size") && !(a.size > 0))
     throw Error("--size: must be positive, got " + std::to_string(a.size));
+  if (sub.count("--size") && a.geo.empty()) {  // a standard shape: about area / (0.43 h^2) triangles
+    const double area = 4 * M_PI * (shape == Shape::Spheroid ? 1 / std::cbrt(a.ratio) : 1.2);  // generous
+    const double elements = area / (0.43 * a.size * a.size);
+    if (elements > 4e6)
+      throw Error("--size " + std::to_string(a.size) + ": would give about " + std::to_string(long(elements)) +
+                  " elements (more than 4e6); use --size >= " + std::to_string(std::sqrt(area / (0.43 * 4e6))));
+  }
   const bool gmsh = !a.geo.empty() || !a.msh.empty() || sub.count("--size");
 #ifdef CAPSFLOW_WITH_GMSH
   if (!a.msh.empty()) {
@@ -178,6 +186,7 @@ const RegisterCommand reg(
           sub.add_option("--shape", a->shape, "sphere | spheroid | biconcave")->capture_default_str();
       sub.add_option("--ratio", a->ratio,
                      "spheroid aspect ratio b/a in (0, 1] (also Parameters/ratio of --geo)")
+          ->check(option_checks::range(0, 1, true))
           ->capture_default_str();
       auto* base =
           sub.add_option("--base", a->base, "octa | icosa: the solid subdivided")->capture_default_str();
@@ -186,13 +195,15 @@ const RegisterCommand reg(
               ->check(CLI::Range(0, 8))
               ->capture_default_str();
       sub.add_option("--theta0", a->theta0, "initial inclination (rad), rotation about y")
+          ->check(option_checks::finite())
           ->capture_default_str();
       auto* geo = sub.add_option("--geo", a->geo, "mesh this gmsh .geo script (second order)")
                       ->check(CLI::ExistingFile);
       auto* msh = sub.add_option("--msh", a->msh, "read this gmsh .msh file (6-node triangles)")
                       ->check(CLI::ExistingFile);
       auto* size =
-          sub.add_option("--size", a->size, "gmsh target element size h (the script's Parameters/h)");
+          sub.add_option("--size", a->size, "gmsh target element size h (the script's Parameters/h)")
+              ->check(option_checks::positive());
       sub.add_option("--out", a->out, "write the mesh as VTK XML (.vtu, quadratic triangles)");
       sub.add_flag("--ascii", a->ascii, "ASCII instead of base64 binary VTK data");
       sub.add_flag("--json", a->json, "print the report as one JSON object on stdout");

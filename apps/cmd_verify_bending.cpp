@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "apps/command.hpp"
+#include "apps/option_checks.hpp"
 #include "verification/bending/bending.hpp"
 
 namespace capsflow::app {
@@ -20,7 +21,7 @@ struct Args {
 
 const RegisterCommand reg("verify bending", "bending of the C0 element vs closed forms", [](CLI::App& sub) {
   auto a = std::make_shared<Args>();
-  sub.add_option("--cells", a->cells, "cells along the strip, per mesh")->delimiter(',')->capture_default_str();
+  sub.add_option("--cells", a->cells, "cells along the strip, per mesh")->check(CLI::Range(1, 100000))->delimiter(',')->capture_default_str();
   sub.add_option("--out", a->out, "output directory")->capture_default_str();
   sub.add_flag("--json", a->json, "print one JSON object");
   sub.add_flag("--no-plot", a->no_plot, "skip the PNG plot");

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command.hpp"
+#include "apps/option_checks.hpp"
 #include "common/error.hpp"
 #include "common/timer.hpp"
 #include "fluid/threads.hpp"
@@ -55,7 +56,7 @@ RegisterCommand reg("verify fluid", "fluid module verification: Couette, Poisson
                       static int threads = 1;
                       sub.add_flag("--full", full, "16^3..128^3 instead of the reduced CI sizes");
                       sub.add_flag("--json", json, "print JSON instead of tables");
-                      sub.add_option("--threads", threads, "threads (OpenMP loops and FFTW)");
+                      sub.add_option("--threads", threads, "threads (OpenMP loops and FFTW)")->check(CLI::Range(1, 256));
                       sub.callback([] { run(full, json, threads); });
                     });
 

@@ -51,6 +51,7 @@ set(COUPLING_UNIT_TESTS
   tests/test_gmres.cpp
   tests/test_scene.cpp
   tests/test_volume_correction.cpp
+  tests/test_run_checks.cpp
 )
 capsflow_add_tests(coupling_unit LABEL unit SOURCES ${COUPLING_UNIT_TESTS} DEPS capsflow::coupling)
 

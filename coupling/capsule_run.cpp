@@ -237,18 +237,28 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   std::vector<std::string> rows;      // timeseries lines (rewritten atomically at each output)
   std::vector<OutputSample> series;   // their numbers, for the summary
   meshes::PvdCollection pvd((dir / "capsule.pvd").string(), opt.resume);
-  if (opt.resume) {
+  PhaseTracker phase;
+  // takes over the state of a checkpoint (resume) or of the last sound state (rollback)
+  const auto adopt = [&](const Checkpoint& c, std::size_t nrows) {
+    st = c;
     std::istringstream fs_in(st.flow_state);
     flow.load_state(fs_in);
     integ.restore(st.integ);
     dense.restore(st.hist_t, st.hist_x);
+    phase = PhaseTracker(st.phase);
     try {
       checks.load(st.checks);
     } catch (const std::exception& e) {
       throw Error(ckpt_path, 0, std::string("damaged record of the run checks: ") + e.what());
     }
+    rows.resize(nrows);
+    series.resize(nrows);
+  };
+  if (opt.resume) {
+    for (const auto& r : st.rows) series.push_back(parse_row(r, ckpt_path));
     rows = st.rows;
-    for (const auto& r : rows) series.push_back(parse_row(r, ckpt_path));
+    adopt(st, rows.size());
+    st.rows.clear();
     restore_timeseries(dir / "timeseries.csv", rows, !opt.progress);
     // changed settings (--force): the step and the next output follow the new ones
     if (then.dt != scene.dt || then.adaptive != scene.adaptive || then.dt_max != scene.dt_max)
@@ -262,16 +272,24 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     dense.reset(0.0, st.x);
   }
   write_atomic((dir / "scene.toml").string(), scene_to_toml(scene));
-  PhaseTracker phase(st.phase);
   Timer wall;
   const double wall0 = st.wall;
   long step_newton = 0, step_krylov = 0, step_solves = 0;
   double last_residual = 0, last_error = -1;
   double last_checkpoint_t = st.t;
+  std::string last_failed;  // the checks failed at the latest output
 
   // diagnostics (and a snapshot) of positions x at time t
+  std::string broken;  // why the state at the latest output could not be measured
   auto output = [&](double t, const Points& x, bool vtk) {
-    const CapsuleReport r = diag.measure(x, true);
+    CapsuleReport r;
+    try {
+      r = diag.measure(x, true);
+    } catch (const Error& e) {  // e.g. a degenerate shape: no equal-inertia ellipsoid
+      broken = std::string("the diagnostics failed: ") + e.what();
+      last_failed = "non_finite";
+      return r;
+    }
     Points F;
     body.force(x, F);
     OutputSample o;
@@ -286,6 +304,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     const PhaseTracker::Angles a = phase.update(r.alpha, r.theta, r.D_xz > 1e-9);
     o.theta = a.theta;
     const std::string failed = checks.observe(o);
+    last_failed = failed;
     std::ostringstream l;
     l << std::setprecision(10) << t << ',' << r.D_xz << ',' << a.theta << ',' << a.alpha << ',' << a.delta << ','
       << r.volume_change << ',' << r.area_change << ',' << r.centroid_drift.norm() << ',' << step_newton << ','
@@ -313,7 +332,8 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     }
     return r;
   };
-  auto checkpoint = [&] {
+  // everything of the run's state into st (the rows only for the file: a rollback keeps a count)
+  auto gather = [&] {
     st.scene_text = scene_to_toml(scene);
     st.fingerprint = fingerprint;
     st.phase = phase.state();
@@ -321,16 +341,35 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     st.wall = wall0 + wall.seconds();
     st.hist_t = dense.times();
     st.hist_x = dense.states();
-    st.rows = rows;
     st.checks = checks.save();
     std::ostringstream fo;
     flow.save_state(fo);
     st.flow_state = fo.str();
+  };
+  auto checkpoint = [&] {
+    gather();
+    st.rows = rows;
     write_checkpoint(ckpt_path, st);
+    st.rows.clear();
     last_checkpoint_t = st.t;
   };
+  // the last sound state (the end of a step whose outputs show no broken state: finite
+  // diagnostics, no inverted element, no energy blow-up), for a rollback
+  Checkpoint good;
+  std::size_t good_rows = 0;
+  bool have_good = false;
+  const auto sound = [](const std::string& failed) {
+    for (const char* c : {"non_finite", "inverted_elements", "energy_growth"})
+      if (failed.find(c) != std::string::npos) return false;
+    return true;
+  };
   auto summary = [&](const std::string& status, const RunFailure* failure) {
-    const CapsuleReport fin = diag.measure(st.x, true);
+    CapsuleReport fin;
+    try {
+      fin = diag.measure(st.x, true);
+    } catch (const Error&) {  // a broken final state: the summary still says what happened
+      fin.D_xz = fin.volume_change = fin.area_change = NAN;
+    }
     double maxdv = 0;
     for (const auto& o : series) maxdv = std::max(maxdv, std::abs(o.volume_change));
     nlohmann::json s;
@@ -386,11 +425,31 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   const std::string hint_unstable =
       "try a smaller time.dt, time.adaptive = true with rk2 (finds the stable step), or time.integrator = \"jfnk\" "
       "(implicit, the largest stable step)";
+  // back to the last sound state with the step capped at `cap` from there on (an exploding or
+  // broken state grew over several steps); false if there is none to go back to
+  const auto rollback = [&](double cap, double dt_failed, const std::string& why) {
+    if (!have_good || !(good.t < st.t) || cap < scene.dt * scene.dt_min_factor - 1e-15) return false;
+    const long solves = st.fluid_solves, newton = st.newton, krylov = st.krylov, retries = st.retries + 1,
+               rejected = st.rejected, step = st.step;
+    const double t_blow = st.t;
+    adopt(good, good_rows);
+    st.fluid_solves = solves, st.newton = newton, st.krylov = krylov, st.retries = retries, st.rejected = rejected;
+    st.step = step;  // steps taken, including those discarded
+    st.dt_cap = cap;
+    st.dt = std::min(st.dt, cap);
+    st.good_steps = 0;
+    broken.clear();
+    std::cerr << "\ncapsflow: step at t = " << t_blow << " with dt = " << dt_failed << " failed (" << why
+              << "); back to the last sound state at t = " << st.t << ", the step capped at " << cap << "\n";
+    return true;
+  };
   bool finished = st.t >= t_stop - 1e-9 * st.dt, interrupted = false;
   try {
     if (!opt.resume) {
       output(0.0, st.x, vtk_stride > 0);
       st.next_output = 1;
+      if (!broken.empty()) throw RunFailure{"broken state", broken, "check the mesh (capsflow mesh)", false};
+      if (sound(last_failed)) gather(), good = st, good_rows = rows.size(), have_good = true;
       if (opt.strict && checks.failed()) throw RunFailure{"check", checks.last_message() + " (--strict)", "fix the mesh or relax the [checks] threshold named"};
     }
     while (!finished) {
@@ -400,6 +459,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
       }
       // the step: the controller's (or, for comparison, cut to the next output time), the last one
       // clipped to end exactly at t_stop
+      if (st.dt_cap > 0) st.dt = std::min(st.dt, st.dt_cap);
       double dt = st.dt;
       if (opt.cut_steps) {
         const double t_out = st.next_output * scene.output_every;
@@ -430,6 +490,11 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
       dt = clip(dt);
       attempt(dt);
       while (!rep.converged || too_inaccurate(rep)) {
+        if (exploding && rollback(0.5 * dt, dt, rep.message)) {
+          dt = clip(st.dt);
+          attempt(dt);
+          continue;
+        }
         double smaller;
         if (rep.converged) {  // adaptive: the error estimate exceeds the tolerance
           ++st.rejected;
@@ -442,6 +507,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
                     << "); retrying with dt = " << smaller << "\n";
         }
         if (smaller < scene.dt * scene.dt_min_factor - 1e-15) {
+          if (exploding && have_good) adopt(good, good_rows);  // the checkpoint gets the last sound state
           if (rep.converged)  // only the error control failed
             throw RunFailure{"tolerance",
                              "time.tolerance = " + std::to_string(scene.tolerance) + " cannot be met at t = " +
@@ -473,7 +539,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
       st.x_prev = st.x;
       st.x = x;
       st.dt_prev = dt;
-      st.t = last && clipped ? t_stop : st.t + dt;  // the clipped last step lands exactly
+      st.t = last ? t_stop : st.t + dt;  // the last step lands exactly (clipped, or within 1e-9 dt)
       dense.push(st.t, st.x);
       ++st.step;
       ++steps_this_run;
@@ -489,13 +555,17 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
         // a clipped step (the last one, or cut to an output time) does not shrink the controller's step
         if (rep.error >= 0) {
           const double f = step_factor(rep.error);
-          if (!(clipped && f >= 1)) st.dt = std::clamp(dt * f, scene.dt * scene.dt_min_factor, scene.dt_max);
+          const double hi = st.dt_cap > 0 ? std::min(scene.dt_max, st.dt_cap) : scene.dt_max;
+          if (!(clipped && f >= 1)) st.dt = std::clamp(dt * f, std::min(hi, scene.dt * scene.dt_min_factor), hi);
         }
       } else if (++st.good_steps >= 10 && st.dt < scene.dt) {  // recover the nominal step after a retry
         st.dt = std::min(scene.dt, 2 * st.dt);
+        if (st.dt_cap > 0) st.dt = std::min(st.dt, st.dt_cap);
         st.good_steps = 0;
       }
       // the output times in (t0, t]: from the dense-output interpolant (the end state itself at t)
+      int outputs = 0;
+      bool step_sound = true;
       for (;;) {
         const double t_out = st.next_output * scene.output_every;
         if (t_out > st.t + 1e-9 * dt || t_out > t_stop + 1e-9 * dt) break;
@@ -503,9 +573,12 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
         const CapsuleReport r =
             output(t_out, at_end ? st.x : dense.at(std::max(t0, t_out)), vtk_stride > 0 && st.next_output % vtk_stride == 0);
         ++st.next_output;
-        if (checks.fatal())
-          throw RunFailure{"non-finite", checks.last_message(),
-                           "the state is broken (inverted or degenerate elements); " + hint_unstable, false};
+        ++outputs;
+        step_sound = step_sound && sound(last_failed);
+        if (!broken.empty() || !sound(last_failed)) {
+          if (broken.empty()) broken = checks.last_message();
+          break;
+        }
         if (opt.strict && checks.failed())
           throw RunFailure{"check", checks.last_message() + " (--strict)",
                            "relax the [checks] threshold named, or improve the run (finer grid, smaller dt, volume correction)"};
@@ -523,7 +596,15 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
           std::fflush(stderr);
         }
       }
+      if (!broken.empty()) {  // a broken state: back to the last sound one, or the end of the run
+        const std::string why = broken;
+        if (rollback(0.5 * dt, dt, why)) continue;
+        if (have_good) adopt(good, good_rows);
+        throw RunFailure{"broken state", "at t = " + std::to_string(t0 + dt) + ": " + why,
+                         "the state is broken (inverted or degenerate elements); " + hint_unstable};
+      }
       finished = last;
+      if (outputs > 0 && step_sound) gather(), good = st, good_rows = rows.size(), have_good = true;
       if (st.step % scene.checkpoint_every == 0) checkpoint();
     }
   } catch (const RunFailure& f) {

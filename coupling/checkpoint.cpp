@@ -26,7 +26,7 @@ void fields(C& c, F&& f) {
   f(c.integ.last_krylov_per_newton); f(c.integ.base_krylov_per_newton); f(c.integ.has_factor);
   f(c.integ.x_factor);
   f(c.fluid_solves); f(c.newton); f(c.krylov); f(c.retries); f(c.wall);
-  f(c.next_output); f(c.next_vtk); f(c.volume_corrected); f(c.rejected);
+  f(c.next_output); f(c.next_vtk); f(c.volume_corrected); f(c.rejected); f(c.dt_cap);
   f(c.hist_t); f(c.hist_x); f(c.rows); f(c.checks);
 }
 
@@ -95,6 +95,7 @@ void sanity(const Checkpoint& c, const std::string& name) {
   if (c.step < 0 || c.next_output < 0 || c.next_vtk < 0 || c.retries < 0 || c.rejected < 0) bad("a negative count");
   if (!std::isfinite(c.t) || c.t < 0) bad("time");
   if (!(std::isfinite(c.dt) && c.dt > 0) || !(std::isfinite(c.dt_prev) && c.dt_prev > 0)) bad("time step");
+  if (!(std::isfinite(c.dt_cap) && c.dt_cap >= 0)) bad("step cap");
   if (!c.x.allFinite() || !c.x_prev.allFinite()) bad("non-finite positions");
   if (c.x_prev.rows() != c.x.rows()) bad("position arrays of different sizes");
   if (c.hist_t.size() != c.hist_x.size()) bad("dense-output history");

@@ -33,6 +33,7 @@ struct Checkpoint {
   long next_output = 0, next_vtk = 0;
   double volume_corrected = 0;  // sum of the relative volume errors removed by the correction
   long rejected = 0;            // adaptive steps rejected for their error estimate
+  double dt_cap = 0;            // the step is capped here after an exploding step (0: no cap)
   std::vector<double> hist_t;   // dense output: the last accepted states, oldest first
   std::vector<Points> hist_x;
   std::vector<std::string> rows;  // timeseries.csv rows (without the header) up to t

@@ -28,6 +28,9 @@ RunChecks::RunChecks(const Scene& s, double energy_scale) : s_(s), energy_floor_
 void RunChecks::fail(const std::string& check, double t, double value, double threshold, bool worse_is_larger,
                      const std::string& message, bool quiet, std::string& names) {
   names += (names.empty() ? "" : "+") + check;
+  std::ostringstream o;
+  o << "run check " << check << " failed at t = " << t << ": " << message;
+  last_message_ = o.str();
   auto it = std::find_if(failures_.begin(), failures_.end(), [&](const Failure& f) { return f.check == check; });
   if (it == failures_.end()) {
     Failure f;
@@ -36,9 +39,7 @@ void RunChecks::fail(const std::string& check, double t, double value, double th
     f.first_value = f.worst_value = value;
     f.threshold = threshold;
     f.outputs = 1;
-    std::ostringstream o;
-    o << "run check " << check << " failed at t = " << t << ": " << message;
-    f.message = last_message_ = o.str();
+    f.message = last_message_;
     failures_.push_back(f);
     if (!quiet)
       std::cerr << "\ncapsflow: warning: " << last_message_

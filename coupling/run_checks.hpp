@@ -46,7 +46,7 @@ public:
   std::string observe(const OutputSample& o, bool quiet = false);
   bool failed() const { return !failures_.empty(); }
   bool fatal() const { return fatal_; }            // non-finite diagnostics: the run cannot go on
-  const std::string& last_message() const { return last_message_; }  // of the latest new failure
+  const std::string& last_message() const { return last_message_; }  // of the latest failure
   nlohmann::json summary() const;
   std::string save() const;
   void load(const std::string& state);

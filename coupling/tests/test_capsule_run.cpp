@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <fstream>
+#include <sstream>
 
 #include "common/error.hpp"
 #include "coupling/capsule_run.hpp"
@@ -218,4 +219,147 @@ TEST_CASE("volume correction holds the enclosed volume and records the leak it r
   CHECK(std::abs(leak) > 1e-6);                                 // there is a leak to correct at 16^3
   CHECK(removed == doctest::Approx(leak).epsilon(0.2));         // and the correction saw about that much
   CHECK(std::abs(double(corr["final"]["D_xz"]) - double(plain["final"]["D_xz"])) < 0.01);
+}
+
+namespace {
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+std::vector<std::string> csv_lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> v;
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+double first_number(const std::string& row) { return std::stod(row.substr(0, row.find(','))); }
+}  // namespace
+
+TEST_CASE("runs end exactly at t_end and --stop-at; the final state is in the time series and the summary") {
+  Scene s = tiny("rk2", 0.55);
+  s.output_every = 0.25;
+  s.dt = 0.03;  // 0.55 is not a multiple of it: the last step is clipped
+  const std::string a = tmpdir("end_exact"), b = tmpdir("end_split");
+  const nlohmann::json r = run_capsule(s, quiet(a));
+  CHECK(double(r["t"]) == 0.55);
+  CHECK(r["status"] == "completed");
+  std::vector<std::string> l = csv_lines(a + "/timeseries.csv");
+  REQUIRE(l.size() == 1 + 4);  // t = 0, 0.25, 0.5 and the final 0.55
+  CHECK(first_number(l.back()) == 0.55);
+  CHECK(double(r["max_abs_volume_change"]) > 0);  // measured up to the end
+  RunOptions o = quiet(b);
+  o.stop_at = 0.33;
+  const nlohmann::json p = run_capsule(s, o);
+  CHECK(double(p["t"]) == 0.33);
+  CHECK(p["status"] == "stopped");
+  CHECK(first_number(csv_lines(b + "/timeseries.csv").back()) == 0.33);
+  o.stop_at = -1;
+  o.resume = true;
+  const nlohmann::json q = run_capsule(s, o);
+  CHECK(double(q["t"]) == 0.55);
+  l = csv_lines(b + "/timeseries.csv");
+  REQUIRE(l.size() == 1 + 4);  // the stop row is gone: the run went on past it
+  CHECK(first_number(l[3]) == 0.5);
+  CHECK(double(q["final"]["D_xz"]) == doctest::Approx(double(r["final"]["D_xz"])).epsilon(1e-3));
+}
+
+TEST_CASE("resume refuses a checkpoint of another run; --force for changed time settings, saying what changed") {
+  const Scene s = tiny("rk2", 0.1);
+  const std::string d = tmpdir("resume_guard");
+  run_capsule(s, quiet(d));
+  RunOptions o = quiet(d);
+  o.resume = true;
+  Scene g = s;
+  g.G = 0.2;
+  CHECK_THROWS_WITH_AS(run_capsule(g, o), doctest::Contains("belongs to another run (shell.G = 0.1 there, 0.2 here)"), Error);
+  Scene n = s;
+  n.n = 24;
+  CHECK_THROWS_WITH_AS(run_capsule(n, o), doctest::Contains("flow.n"), Error);
+  Scene sph = s;
+  sph.shape = "spheroid", sph.ratio = 0.5;
+  CHECK_THROWS_WITH_AS(run_capsule(sph, o), doctest::Contains("capsule.shape"), Error);
+  Scene t = s;
+  t.dt = 0.01, t.t_end = 0.2;
+  CHECK_THROWS_WITH_AS(run_capsule(t, o), doctest::Contains("add --force"), Error);
+  o.force = true;
+  const nlohmann::json r = run_capsule(t, o);  // continues with dt = 0.01 to the new t_end
+  CHECK(double(r["t"]) == 0.2);
+  CHECK(int(r["steps"]) == 5 + 10);
+  o.force = false;
+  Scene e = t;
+  e.t_end = 0.3;  // t_end is free
+  CHECK(double(run_capsule(e, o)["t"]) == 0.3);
+}
+
+TEST_CASE("a damaged time series is restored from the checkpoint on resume") {
+  const Scene s = tiny("rk2", 0.3);
+  const std::string a = tmpdir("ts_full"), b = tmpdir("ts_damaged");
+  run_capsule(s, quiet(a));
+  RunOptions o = quiet(b);
+  o.stop_at = 0.2;
+  run_capsule(s, o);
+  {
+    std::ofstream(b + "/timeseries.csv") << "t,D_xz\n0,zzz\n";  // garbage
+  }
+  o.stop_at = -1;
+  o.resume = true;
+  run_capsule(s, o);
+  std::vector<std::string> x = csv_lines(a + "/timeseries.csv"), y = csv_lines(b + "/timeseries.csv");
+  REQUIRE(x.size() == y.size());
+  auto no_wall = [](const std::string& row) {  // the rows without the wall clock (column 13)
+    std::string out, cell;
+    std::stringstream in(row);
+    for (int k = 0; std::getline(in, cell, ','); ++k)
+      if (k != 12) out += cell + ",";
+    return out;
+  };
+  for (std::size_t i = 0; i < x.size(); ++i) CHECK(no_wall(x[i]) == no_wall(y[i]));
+}
+
+TEST_CASE("an exploding step is detected and retried smaller; failing that the run stops with a summary") {
+  Scene s = tiny("euler", 3.0);  // forward Euler far above its stable step
+  s.G = 0.003;
+  s.dt = 0.1;
+  s.dt_min_factor = 1;  // no smaller step allowed: the first explosion ends the run
+  const std::string d = tmpdir("explode");
+  CHECK_THROWS_WITH_AS(run_capsule(s, quiet(d)), doctest::Contains("try a smaller time.dt"), Error);
+  const nlohmann::json j = read_json(d + "/summary.json");
+  CHECK(j["status"] == "failed");
+  CHECK((j["failure"]["cause"] == "exploding state" || j["failure"]["cause"] == "broken state"));
+  CHECK(std::string(j["failure"]["hint"]).find("jfnk") != std::string::npos);
+  CHECK(checkpoint_positions(d + "/checkpoint.bin").allFinite());
+  // with room to retry: back to the last sound state, smaller steps, the run completes
+  s.dt_min_factor = 1.0 / 64;
+  const nlohmann::json r = run_capsule(s, quiet(tmpdir("explode_retry")));
+  CHECK(int(r["retries"]) > 0);
+  CHECK(double(r["t"]) == 3.0);
+  CHECK(r["checks"]["passed"] == false);  // and it says the result is not to be trusted
+}
+
+TEST_CASE("--strict turns a failed run check into a failure exit naming the check") {
+  Scene s = tiny("rk2", 0.2);
+  s.max_volume_change = 1e-9;
+  const nlohmann::json r = run_capsule(s, quiet(tmpdir("checks_warn")));
+  CHECK(r["checks"]["passed"] == false);
+  CHECK(r["checks"]["failed"][0]["check"] == "volume_change");
+  RunOptions o = quiet(tmpdir("checks_strict"));
+  o.strict = true;
+  CHECK_THROWS_WITH_AS(run_capsule(s, o), doctest::Contains("run check volume_change failed"), Error);
+  CHECK(read_json(o.out + "/summary.json")["failure"]["cause"] == "check");
+}
+
+TEST_CASE("dense output: fewer steps than steps cut for output times, the same D to the tolerance scale") {
+  Scene s = tiny("rk2", 1.0);
+  s.adaptive = true;
+  s.tolerance = 1e-3;
+  s.output_every = 0.05;
+  RunOptions o = quiet(tmpdir("dense_on"));
+  const nlohmann::json d = run_capsule(s, o);
+  o = quiet(tmpdir("dense_cut"));
+  o.cut_steps = true;
+  const nlohmann::json c = run_capsule(s, o);
+  MESSAGE("steps: dense output " << d["steps"] << ", cut " << c["steps"] << "; D " << d["final"]["D_xz"] << " vs "
+                                 << c["final"]["D_xz"]);
+  CHECK(int(d["steps"]) < int(c["steps"]));
+  CHECK(std::abs(double(d["final"]["D_xz"]) - double(c["final"]["D_xz"])) < 1e-3);
 }

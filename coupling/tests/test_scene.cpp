@@ -2,6 +2,10 @@
 // and key for unknown keys, wrong types and impossible values.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
 #include "common/error.hpp"
 #include "coupling/scene.hpp"
 
@@ -58,4 +62,64 @@ TEST_CASE("command-line overrides") {
   CHECK(p.adaptive);
   CHECK_THROWS_WITH_AS(apply_overrides(p, {"time.adaptive=1"}), doctest::Contains("expected true or false"), Error);
   CHECK_THROWS_WITH_AS(apply_overrides(p, {"time.integrator=\"euler\""}), doctest::Contains("time.adaptive"), Error);
+}
+
+TEST_CASE("every number must be finite and in range; the message names the key and its origin") {
+  CHECK_THROWS_WITH_AS(parse_scene("[shell]\nG = inf\n", "s.toml"), doctest::Contains("s.toml:2: shell.G: must be a finite number > 0, got inf"),
+                       Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[time]\nt_end = inf\n", "s.toml"), doctest::Contains("time.t_end"), Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[time]\ndt = nan\n", "s.toml"), doctest::Contains("time.dt: must be a finite number > 0, got nan"),
+                       Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[flow]\nbox = inf\n", "s.toml"), doctest::Contains("flow.box: must be in (2.5, 1000], got inf"), Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[flow]\nlambda = inf\n", "s.toml"), doctest::Contains("flow.lambda"), Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[capsule]\ntheta0 = nan\n", "s.toml"), doctest::Contains("s.toml:2: capsule.theta0"), Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[flow]\nn = 4294967360\n", "s.toml"), doctest::Contains("flow.n: must be an integer in"), Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[time]\ndt = 1e-300\n", "s.toml"), doctest::Contains("more than 1e9"), Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[time]\noutput_every = 0.1\nvtk_every = 0.25\n", "s.toml"),
+                       doctest::Contains("multiple of time.output_every"), Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[checks]\nsteady_window = 2\n", "s.toml"), doctest::Contains("checks.steady_window"), Error);
+  // a --set value is blamed on --set, not on the scene file
+  Scene s = parse_scene("[shell]\nG = 0.1\n", "s.toml");
+  CHECK_THROWS_WITH_AS(apply_overrides(s, {"shell.G=inf"}), doctest::Contains("--set shell.G: must be a finite number > 0, got inf"),
+                       Error);
+  Scene d;
+  CHECK_THROWS_WITH_AS(apply_overrides(d, {"time.dt=0.5", "time.adaptive=true", "time.integrator=\"rk2\""}),
+                       doctest::Contains("time.dt_max (default): must be >= time.dt"), Error);
+}
+
+TEST_CASE("--set takes bare words for strings; scene files: directories refused, mesh_file relative to the file") {
+  Scene s;
+  apply_overrides(s, {"shell.law=skalak", "time.integrator=rk2"});
+  CHECK(s.law == "skalak");
+  CHECK(s.integrator == "rk2");
+  CHECK_THROWS_WITH_AS(apply_overrides(s, {"time.dt=fast"}), doctest::Contains("--set time.dt: expected a number"), Error);
+  CHECK_THROWS_WITH_AS(apply_overrides(s, {"time.dt=1 2"}), doctest::Contains("--set time.dt: cannot read the value"), Error);
+  CHECK_THROWS_WITH_AS(load_scene(CAPSFLOW_SOURCE_DIR), doctest::Contains("is a directory"), Error);
+  const std::string dir = std::string(CAPSFLOW_BINARY_DIR) + "/test-scene-dir";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/s.toml") << "[capsule]\nmesh_file = \"meshes/c.msh\"\n";
+  CHECK(load_scene(dir + "/s.toml").mesh_file == dir + "/meshes/c.msh");
+  Scene o;
+  apply_overrides(o, {"capsule.mesh_file=\"rel/c.msh\""});  // on the command line: relative to the working directory
+  CHECK(o.mesh_file == "rel/c.msh");
+}
+
+TEST_CASE("scene keys for resuming: physics, time, output and free keys") {
+  CHECK(key_kind("shell.G") == KeyKind::Physics);
+  CHECK(key_kind("flow.n") == KeyKind::Physics);
+  CHECK(key_kind("capsule.refine") == KeyKind::Physics);
+  CHECK(key_kind("time.dt") == KeyKind::Time);
+  CHECK(key_kind("time.integrator") == KeyKind::Time);
+  CHECK(key_kind("time.output_every") == KeyKind::Output);
+  CHECK(key_kind("time.t_end") == KeyKind::Free);
+  CHECK(key_kind("checks.volume_change") == KeyKind::Free);
+  Scene a, b;
+  b.t_end = 20;
+  b.dt = 0.01;
+  CHECK(physics_text(a) == physics_text(b));
+  b.G = 0.2;
+  CHECK(physics_text(a) != physics_text(b));
+  const auto v = scene_values(a);
+  CHECK(v.size() >= 40);  // every key of the scene
+  CHECK(std::find(v.begin(), v.end(), std::make_pair(std::string("shell.G"), std::string("0.1"))) != v.end());
 }

@@ -1,0 +1,201 @@
+// Reliability pieces on their own: the dense-output interpolant (exact on polynomials of its
+// degree, fourth-order on a smooth curve), the step sanity check, the run checks (warn once,
+// record, save/load), the steadiness criterion, the checkpoint reader against damaged bytes
+// (every truncation, byte flips), the run fingerprint and the memory estimate.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+
+#include "common/error.hpp"
+#include "coupling/checkpoint.hpp"
+#include "coupling/dense_output.hpp"
+#include "coupling/resources.hpp"
+#include "coupling/run_checks.hpp"
+#include "meshes/sphere.hpp"
+
+using namespace capsflow;
+using namespace capsflow::coupling;
+
+namespace {
+Points curve(double t, double (*f)(double)) {
+  Points x(2, 3);
+  x << f(t), 2 * f(t), 0, 1, f(0.5 * t), -f(t);
+  return x;
+}
+double cubic(double t) { return 1 - 2 * t + 0.5 * t * t - 0.3 * t * t * t; }
+double smooth(double t) { return std::sin(3 * t); }
+}  // namespace
+
+TEST_CASE("dense output: exact for polynomials of its degree, O(h^4) for degree 3 on a smooth curve") {
+  const double ts[] = {0.0, 0.07, 0.2, 0.26};  // uneven steps
+  DenseOutput d(3);
+  d.reset(ts[0], curve(ts[0], cubic));
+  for (int k = 1; k < 4; ++k) d.push(ts[k], curve(ts[k], cubic));
+  for (double t : {0.2, 0.21, 0.243, 0.26}) CHECK((d.at(t) - curve(t, cubic)).cwiseAbs().maxCoeff() < 1e-14);
+  // the first step of a run has two states: linear
+  DenseOutput l(3);
+  l.reset(0, curve(0, smooth));
+  l.push(0.1, curve(0.1, smooth));
+  CHECK((l.at(0.05) - 0.5 * (curve(0, smooth) + curve(0.1, smooth))).cwiseAbs().maxCoeff() < 1e-15);
+  // convergence order on sin(3t): the error at mid-step falls like h^4
+  auto err = [](double h) {
+    DenseOutput c(3);
+    c.reset(0, curve(0, smooth));
+    for (int k = 1; k <= 3; ++k) c.push(k * h, curve(k * h, smooth));
+    return (c.at(2.5 * h) - curve(2.5 * h, smooth)).cwiseAbs().maxCoeff();
+  };
+  const double order = std::log2(err(0.1) / err(0.05));
+  MESSAGE("dense output (cubic) observed order " << order);
+  CHECK(order > 3.8);
+  CHECK_THROWS_AS(d.push(0.26, curve(0.26, cubic)), Error);  // times must increase
+}
+
+TEST_CASE("step_problem: non-finite and exploding states") {
+  Points a = Points::Zero(3, 3), b = a;
+  CHECK(step_problem(b, a, 0.1, 10).empty());
+  b(1, 2) = 0.5;  // speed 5
+  CHECK(step_problem(b, a, 0.1, 10).empty());
+  b(1, 2) = 2.0;  // speed 20
+  CHECK(step_problem(b, a, 0.1, 10).find("exploding") != std::string::npos);
+  b(0, 0) = NAN;
+  CHECK(step_problem(b, a, 0.1, 10).find("non-finite") != std::string::npos);
+  Scene s;
+  CHECK(exploding_speed(s) == s.box);  // 2 x the wall speed box/2
+  s.max_speed = 3;
+  CHECK(exploding_speed(s) == 3);
+}
+
+TEST_CASE("run checks: thresholds, one record per check, save and load") {
+  Scene s;
+  RunChecks c(s, 100.0);
+  OutputSample o;
+  o.energy = 0;
+  CHECK(c.observe(o, true).empty());
+  o.t = 1, o.energy = 1, o.volume_change = -0.02;  // 2 % > 1 %
+  CHECK(c.observe(o, true) == "volume_change");
+  o.t = 2, o.volume_change = -0.03, o.min_angle_deg = 5, o.energy = 5;
+  CHECK(c.observe(o, true) == "volume_change+min_angle");
+  o.t = 3, o.volume_change = 0, o.min_angle_deg = 40, o.energy = 80;  // x16 in one interval
+  CHECK(c.observe(o, true) == "energy_growth");
+  const nlohmann::json j = c.summary();
+  CHECK(j["passed"] == false);
+  REQUIRE(j["failed"].size() == 3);
+  CHECK(j["failed"][0]["check"] == "volume_change");
+  CHECK(j["failed"][0]["first_t"] == 1.0);
+  CHECK(j["failed"][0]["worst_value"] == doctest::Approx(0.03));
+  CHECK(j["failed"][0]["outputs"] == 2);
+  RunChecks d(s, 100.0);
+  d.load(c.save());
+  CHECK(d.summary() == j);
+  o.D_xz = NAN;
+  CHECK(d.observe(o, true) == "non_finite");
+  CHECK(d.fatal());
+  CHECK_THROWS(d.load("{not json"));
+}
+
+TEST_CASE("steadiness: a steady value only within the stated criterion") {
+  std::vector<OutputSample> v;
+  for (int k = 0; k <= 100; ++k) {
+    OutputSample o;
+    o.t = 0.1 * k;
+    o.D_xz = 0.4 * (1 - std::exp(-o.t));  // settles: 0.4 (1 - e^-8) at t = 8
+    v.push_back(o);
+  }
+  const SteadyReport r = steadiness(v, 0.2, 0.01);
+  CHECK(r.steady);
+  CHECK(r.t0 == doctest::Approx(8.0));
+  CHECK(r.samples == 21);
+  CHECK(r.D_mean == doctest::Approx(0.39995).epsilon(1e-3));
+  for (auto& o : v) o.D_xz = 0.5 + 0.05 * std::sin(2 * o.t);  // oscillates +-10 %
+  const SteadyReport q = steadiness(v, 0.2, 0.01);
+  CHECK_FALSE(q.steady);
+  CHECK(q.D_max - q.D_min > 0.05);
+  CHECK(q.json().count("D_xz") == 0);  // no steady value, the range instead
+  CHECK(q.json()["D_xz_range"][1] == doctest::Approx(q.D_max));
+  v.resize(3);
+  CHECK_FALSE(steadiness(v, 0.2, 0.01).steady);  // too few outputs
+}
+
+TEST_CASE("checkpoint: round trip; damaged bytes are errors, never crashes or huge allocations") {
+  Checkpoint c;
+  c.scene_text = "[shell]\nG = 0.1\n";
+  c.fingerprint = 42;
+  c.step = 7, c.t = 0.14, c.dt = 0.02, c.dt_prev = 0.02;
+  c.x = Points::Random(5, 3), c.x_prev = Points::Random(5, 3);
+  c.phase.started = true;
+  c.integ.x_factor = Points::Random(5, 3);
+  c.hist_t = {0.1, 0.12, 0.14};
+  c.hist_x = {c.x_prev, c.x, c.x};
+  c.rows = {"0,0", "0.1,0.2"};
+  c.checks = "{}";
+  c.flow_state = std::string("\x01\x02\x03", 3);
+  const std::string path = std::string(CAPSFLOW_BINARY_DIR) + "/test-ckpt.bin";
+  write_checkpoint(path, c);
+  const Checkpoint r = read_checkpoint(path);
+  CHECK(r.scene_text == c.scene_text);
+  CHECK(r.fingerprint == 42);
+  CHECK(r.t == 0.14);
+  CHECK((r.x - c.x).cwiseAbs().maxCoeff() == 0.0);
+  CHECK(r.hist_x.size() == 3);
+  CHECK(r.rows == c.rows);
+  CHECK(r.flow_state == c.flow_state);
+  std::ifstream in(path, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  int errors = 0;
+  for (std::size_t n = 0; n + 3 < bytes.size(); ++n) {  // every truncation (the flow state is the tail)
+    try {
+      read_checkpoint_bytes(bytes.substr(0, n), "cut");
+    } catch (const Error&) {
+      ++errors;
+    }
+  }
+  CHECK(errors == int(bytes.size()) - 3);
+  std::mt19937 rng(3);
+  for (int k = 0; k < 2000; ++k) {  // byte flips: an Error or a sane checkpoint
+    std::string b = bytes;
+    b[rng() % b.size()] = static_cast<char>(rng());
+    try {
+      const Checkpoint d = read_checkpoint_bytes(b, "flipped");
+      CHECK(d.x.allFinite());
+    } catch (const Error&) {
+    }
+  }
+  CHECK_THROWS_WITH_AS(read_checkpoint_bytes("CAPSCKP2xxxx", "old"), doctest::Contains("older capsflow"), Error);
+  CHECK_THROWS_WITH_AS(read_checkpoint_bytes("garbage", "g"), doctest::Contains("not a capsflow checkpoint"), Error);
+}
+
+TEST_CASE("run fingerprint: physics and mesh, not output or time settings") {
+  const meshes::SurfaceMesh m = meshes::make_sphere_with_elements(80);
+  Scene s;
+  const uint64_t f = run_fingerprint(s, m);
+  Scene t = s;
+  t.t_end = 99, t.output_every = 0.5, t.dt = 0.01, t.integrator = "rk2", t.max_volume_change = 0.5;
+  CHECK(run_fingerprint(t, m) == f);
+  t = s;
+  t.G = 0.2;
+  CHECK(run_fingerprint(t, m) != f);
+  t = s;
+  t.n = 48;
+  CHECK(run_fingerprint(t, m) != f);
+  meshes::SurfaceMesh m2 = m;
+  m2.x(0, 0) += 1e-12;
+  CHECK(run_fingerprint(s, m2) != f);
+}
+
+TEST_CASE("memory estimate grows with the grid; a run that cannot fit is refused with the figure") {
+  Scene s;
+  s.n = 64;
+  const double b64 = estimated_run_bytes(s, 2562);
+  s.n = 128;
+  CHECK(estimated_run_bytes(s, 2562) > 7 * (b64 - 64e6));
+  s.Re = 1;
+  CHECK(estimated_run_bytes(s, 2562) > 2 * estimated_run_bytes(Scene{}, 2562));
+  const double have = available_bytes();
+  if (have > 0) {
+    MESSAGE("available memory " << have / 1e9 << " GB");
+    s.n = 512, s.lambda = 2;  // 800 B x 512^3 = 107 GB
+    if (estimated_run_bytes(s, 2562) > have) CHECK_THROWS_WITH_AS(check_memory(s, 2562), doctest::Contains("GB"), Error);
+  }
+}
