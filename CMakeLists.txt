@@ -9,6 +9,7 @@ option(CAPSFLOW_OPENMP         "Use OpenMP where available"                     
 option(CAPSFLOW_SANITIZE       "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(CAPSFLOW_WITH_GMSH      "gmsh C++ API for .geo/.msh input"                    ON)
 option(CAPSFLOW_NATIVE         "Tune for this machine (-march=native)"                OFF)
+option(CAPSFLOW_FUZZ           "Build the fuzzing harnesses with libFuzzer (clang, fuzz/)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -28,6 +29,10 @@ if(CAPSFLOW_BUILD_TESTS)
   enable_testing()
 endif()
 
+if(CAPSFLOW_FUZZ)  # coverage instrumentation of everything the harnesses reach (docs/fuzzing.md)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # ---- modules (dependencies one way: meshes <- shell <- coupling -> fluid) ----
 add_subdirectory(common)
 add_subdirectory(meshes)
@@ -38,6 +43,7 @@ if(CAPSFLOW_BUILD_APPS)
   add_subdirectory(verification)
   add_subdirectory(apps)
 endif()
+add_subdirectory(fuzz)
 
 # ---- install + package config ------------------------------------------------
 include(CMakePackageConfigHelpers)

@@ -98,30 +98,6 @@ void prepare_run_dir(const fs::path& dir) {
   fs::remove(probe, ec);
 }
 
-const char* kHeader =
-    "t,D_xz,theta,alpha,delta,volume_change,area_change,centroid_drift,newton,krylov,fluid_solves,dt,wall_seconds,"
-    "volume_corrected,residual,error_estimate,energy,min_angle_deg,max_aspect_ratio,checks";
-
-// t, D_xz, theta, volume_change, area_change of a time series row (our own text, from a checkpoint).
-OutputSample parse_row(const std::string& row, const std::string& where) {
-  std::vector<double> v;
-  std::size_t b = 0;
-  for (int k = 0; k < 7; ++k) {
-    const std::size_t e = row.find(',', b);
-    const std::string tok = row.substr(b, e == std::string::npos ? std::string::npos : e - b);
-    char* end = nullptr;
-    const double d = std::strtod(tok.c_str(), &end);
-    if (tok.empty() || *end != '\0') throw Error(where + ": corrupt time series row '" + row.substr(0, 60) + "'");
-    v.push_back(d);
-    if (e == std::string::npos) break;
-    b = e + 1;
-  }
-  if (v.size() < 7) throw Error(where + ": corrupt time series row '" + row.substr(0, 60) + "'");
-  OutputSample o;
-  o.t = v[0], o.D_xz = v[1], o.theta = v[2], o.volume_change = v[5], o.area_change = v[6];
-  return o;
-}
-
 // A resume must continue the same run: the checkpoint's scene against this one.
 // Returns the checkpoint's scene.
 Scene verify_resume(const Scene& now, const Checkpoint& c, uint64_t fingerprint, bool force, const std::string& ckpt) {
@@ -159,23 +135,23 @@ Scene verify_resume(const Scene& now, const Checkpoint& c, uint64_t fingerprint,
 }
 
 // timeseries.csv must hold the checkpoint's rows; anything else is repaired from them.
-void restore_timeseries(const fs::path& file, const std::vector<std::string>& rows, bool quiet) {
+void restore_timeseries(const fs::path& file, const std::vector<std::string>& rows) {
   std::ifstream in(file);
   std::string why;
   if (!in) {
     why = "missing";
   } else {
     std::string line;
-    if (!std::getline(in, line) || line != kHeader) why = "its header differs";
+    if (!std::getline(in, line) || line != timeseries_header()) why = "its header differs";
     for (std::size_t i = 0; why.empty() && i < rows.size(); ++i)
       if (!std::getline(in, line) || line != rows[i])
         why = "line " + std::to_string(i + 2) + (in ? " differs from the checkpoint's record" : " is missing");
   }
-  if (!why.empty() && !quiet)
+  if (!why.empty())
     std::cerr << "capsflow: " << file.string() << " was damaged (" << why << "): restored from checkpoint.bin ("
               << rows.size() << " rows)\n";
   write_atomic(file.string(), [&](std::ostream& os) {  // rows after the checkpoint are dropped (redone)
-    os << kHeader << '\n';
+    os << timeseries_header() << '\n';
     for (const auto& l : rows) os << l << '\n';
   });
 }
@@ -255,11 +231,11 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     series.resize(nrows);
   };
   if (opt.resume) {
-    for (const auto& r : st.rows) series.push_back(parse_row(r, ckpt_path));
+    for (const auto& r : st.rows) series.push_back(parse_timeseries_row(r, ckpt_path));
     rows = st.rows;
     adopt(st, rows.size());
     st.rows.clear();
-    restore_timeseries(dir / "timeseries.csv", rows, !opt.progress);
+    restore_timeseries(dir / "timeseries.csv", rows);
     // changed settings (--force): the step and the next output follow the new ones
     if (then.dt != scene.dt || then.adaptive != scene.adaptive || then.dt_max != scene.dt_max)
       st.dt = scene.adaptive ? std::clamp(st.dt, scene.dt * scene.dt_min_factor, scene.dt_max) : scene.dt;
@@ -314,7 +290,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     rows.push_back(l.str());
     series.push_back(o);
     write_atomic((dir / "timeseries.csv").string(), [&](std::ostream& os) {
-      os << kHeader << '\n';
+      os << timeseries_header() << '\n';
       for (const auto& row : rows) os << row << '\n';
     });
     if (vtk) {
@@ -353,13 +329,14 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     st.rows.clear();
     last_checkpoint_t = st.t;
   };
-  // the last sound state (the end of a step whose outputs show no broken state: finite
-  // diagnostics, no inverted element, no energy blow-up), for a rollback
+  // the last sound state (the end of a step whose outputs show no temporal blow-up: finite
+  // diagnostics, no energy blow-up), for a rollback (a smaller step cannot mend a mesh that is too
+  // coarse: inverted elements and poor angles are warnings only)
   Checkpoint good;
   std::size_t good_rows = 0;
   bool have_good = false;
   const auto sound = [](const std::string& failed) {
-    for (const char* c : {"non_finite", "inverted_elements", "energy_growth"})
+    for (const char* c : {"non_finite", "energy_growth"})
       if (failed.find(c) != std::string::npos) return false;
     return true;
   };
@@ -601,7 +578,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
         if (rollback(0.5 * dt, dt, why)) continue;
         if (have_good) adopt(good, good_rows);
         throw RunFailure{"broken state", "at t = " + std::to_string(t0 + dt) + ": " + why,
-                         "the state is broken (inverted or degenerate elements); " + hint_unstable};
+                         "the state blew up; " + hint_unstable};
       }
       finished = last;
       if (outputs > 0 && step_sound) gather(), good = st, good_rows = rows.size(), have_good = true;

@@ -1,6 +1,7 @@
 #include "coupling/checkpoint.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -106,6 +107,28 @@ void sanity(const Checkpoint& c, const std::string& name) {
 }
 
 }  // namespace
+
+const char* timeseries_header() {
+  return "t,D_xz,theta,alpha,delta,volume_change,area_change,centroid_drift,newton,krylov,fluid_solves,dt,wall_seconds,"
+         "volume_corrected,residual,error_estimate,energy,min_angle_deg,max_aspect_ratio,checks";
+}
+
+OutputSample parse_timeseries_row(const std::string& row, const std::string& where) {
+  double v[7];
+  std::size_t b = 0;
+  for (int k = 0; k < 7; ++k) {
+    const std::size_t e = row.find(',', b);
+    const std::string tok = row.substr(b, e == std::string::npos ? std::string::npos : e - b);
+    char* end = nullptr;
+    v[k] = std::strtod(tok.c_str(), &end);
+    if (tok.empty() || *end != '\0' || (e == std::string::npos && k < 6) || !std::isfinite(v[k]))
+      throw Error(where + ": corrupt time series row '" + row.substr(0, 60) + "'");
+    b = e + 1;
+  }
+  OutputSample o;
+  o.t = v[0], o.D_xz = v[1], o.theta = v[2], o.volume_change = v[5], o.area_change = v[6];
+  return o;
+}
 
 uint64_t run_fingerprint(const Scene& scene, const meshes::SurfaceMesh& reference) {
   uint64_t h = 1469598103934665603ull;  // FNV-1a

@@ -14,6 +14,7 @@
 
 #include "coupling/diagnostics.hpp"
 #include "coupling/integrators.hpp"
+#include "coupling/run_checks.hpp"
 #include "coupling/scene.hpp"
 #include "meshes/surface_mesh.hpp"
 
@@ -40,6 +41,11 @@ struct Checkpoint {
   std::string checks;             // RunChecks::save()
   std::string flow_state;         // FlowSolver::save_state() bytes
 };
+
+// timeseries.csv: its header, and the numbers of one of its rows (t, D_xz, theta, volume and
+// area change) for the summary of a resumed run; a malformed row is a capsflow::Error.
+const char* timeseries_header();
+OutputSample parse_timeseries_row(const std::string& row, const std::string& where);
 
 // Hash (FNV-1a, 64 bit) of physics_text(scene) and the reference mesh (positions, elements).
 uint64_t run_fingerprint(const Scene& scene, const meshes::SurfaceMesh& reference);

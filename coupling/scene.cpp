@@ -32,7 +32,7 @@ T get(const toml::node& n, const std::string& where) {
   } else if constexpr (std::is_same_v<T, int>) {
     if (!n.is_integer()) throw Error(where + ": expected an integer");
     const int64_t v = *n.value_exact<int64_t>();
-    check::int_range(where, v, INT_MIN, INT_MAX);
+    if (v < INT_MIN || v > INT_MAX) throw Error(where + ": integer out of range, got " + std::to_string(v));
     return static_cast<int>(v);
   } else {
     if (auto v = n.value<double>()) return *v;

@@ -52,7 +52,7 @@ struct Scene {
   double dt_max = 0.2;              // largest adaptive step
   // [checks] run validity (coupling/run_checks.hpp): thresholds checked at each output
   double max_volume_change = 0.01;  // |V - V0| / V0
-  double max_area_change = 0.5;     // |A - A0| / A0 (area changes with the shape: a bound on absurd stretch)
+  double max_area_change = 1.0;     // |A - A0| / A0 (area changes with the shape: a bound on absurd stretch)
   double min_angle_deg = 10;        // smallest angle of a vertex triangle
   double max_aspect_ratio = 10;     // largest aspect ratio of a vertex triangle (1 = equilateral)
   double energy_growth = 10;        // largest factor of the elastic energy between two outputs

@@ -73,7 +73,7 @@ TEST_CASE("every number must be finite and in range; the message names the key a
   CHECK_THROWS_WITH_AS(parse_scene("[flow]\nbox = inf\n", "s.toml"), doctest::Contains("flow.box: must be in (2.5, 1000], got inf"), Error);
   CHECK_THROWS_WITH_AS(parse_scene("[flow]\nlambda = inf\n", "s.toml"), doctest::Contains("flow.lambda"), Error);
   CHECK_THROWS_WITH_AS(parse_scene("[capsule]\ntheta0 = nan\n", "s.toml"), doctest::Contains("s.toml:2: capsule.theta0"), Error);
-  CHECK_THROWS_WITH_AS(parse_scene("[flow]\nn = 4294967360\n", "s.toml"), doctest::Contains("flow.n: must be an integer in"), Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[flow]\nn = 4294967360\n", "s.toml"), doctest::Contains("flow.n: integer out of range, got 4294967360"), Error);
   CHECK_THROWS_WITH_AS(parse_scene("[time]\ndt = 1e-300\n", "s.toml"), doctest::Contains("more than 1e9"), Error);
   CHECK_THROWS_WITH_AS(parse_scene("[time]\noutput_every = 0.1\nvtk_every = 0.25\n", "s.toml"),
                        doctest::Contains("multiple of time.output_every"), Error);
