@@ -78,7 +78,7 @@ struct Reader {
       if (n < 0 || static_cast<uint64_t>(n) > (b.size() - pos) / (3 * sizeof(double)))
         throw Error(name, 0, "truncated or corrupt checkpoint (point count " + std::to_string(n) + ")");
       v.resize(n, 3);
-      std::memcpy(v.data(), b.data() + pos, sizeof(double) * v.size());
+      if (n > 0) std::memcpy(v.data(), b.data() + pos, sizeof(double) * v.size());  // data() is null when empty
       pos += sizeof(double) * v.size();
     } else {
       uint64_t n = 0;

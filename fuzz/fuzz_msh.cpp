@@ -1,5 +1,8 @@
-// Fuzzing harness: the .msh reader (gmsh's reader through meshes::read_msh, then our extraction of
-// the 6-node triangles and meshes::check_mesh). Any input may fail only with capsflow::Error.
+// Fuzzing harness: the .msh reader (gmsh's reader, then our extraction of the 6-node triangles and
+// meshes::check_mesh). Any input may fail only with capsflow::Error. Under libFuzzer the reader
+// runs in process (coverage; gmsh's own assertion failures show as crashes: run with -fork and
+// -ignore_crashes, docs/fuzzing.md); the corpus replay calls read_msh, which isolates gmsh in a
+// child process, so every regression input must end as an Error there.
 #include <unistd.h>
 
 #include <cstdint>
@@ -19,7 +22,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     o.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   }
   try {
+#ifdef CAPSFLOW_FUZZING
+    meshes::SurfaceMesh m = meshes::read_msh_in_process(path);
+#else
     meshes::SurfaceMesh m = meshes::read_msh(path);
+#endif
     (void)meshes::check_mesh(m);
   } catch (const Error&) {
   }

@@ -1,7 +1,19 @@
 #include "meshes/gmsh_io.hpp"
 
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <unordered_map>
@@ -196,11 +208,141 @@ SurfaceMesh mesh_geo(const std::string& geo_path, const GmshOptions& opt) {
   return m;
 }
 
-SurfaceMesh read_msh(const std::string& msh_path, bool verbose) {
+SurfaceMesh read_msh_in_process(const std::string& msh_path, bool verbose) {
   require_readable(msh_path);
   GmshSession session(verbose);
   gmsh_call(msh_path, "gmsh could not read the mesh file", [&] { gmsh::open(msh_path); });
   return extract_tri6(msh_path);
+}
+
+namespace {
+// The child's answer through the pipe: 0 + mesh, or 1 + message.
+void put_all(int fd, const void* p, std::size_t n) {
+  const char* c = static_cast<const char*>(p);
+  while (n > 0) {
+    const ssize_t w = ::write(fd, c, n);
+    if (w <= 0) _exit(3);
+    c += w, n -= static_cast<std::size_t>(w);
+  }
+}
+void put_text(int fd, const std::string& t) {
+  const uint64_t n = t.size();
+  put_all(fd, &n, sizeof n);
+  put_all(fd, t.data(), t.size());
+}
+struct Bytes {
+  std::string b;
+  std::size_t pos = 0;
+  template <class T>
+  bool take(T* v, std::size_t count = 1) {
+    const std::size_t n = sizeof(T) * count;
+    if (n > b.size() - pos) return false;
+    if (n > 0) std::memcpy(v, b.data() + pos, n);
+    pos += n;
+    return true;
+  }
+  bool text(std::string& t) {
+    uint64_t n = 0;
+    if (!take(&n) || n > b.size() - pos) return false;
+    t.assign(b.data() + pos, n);
+    pos += n;
+    return true;
+  }
+};
+}  // namespace
+
+// gmsh 4.8 asserts, crashes or loops for minutes on some malformed files (found by
+// fuzz/fuzz_msh.cpp, e.g. a binary MSH 2.2 node block with bad tags): the file is read in a child
+// process, so that a crash inside gmsh, or a read that takes longer than 60 s + 20 s per MB,
+// becomes an error naming the file.
+SurfaceMesh read_msh(const std::string& msh_path, bool verbose) {
+  require_readable(msh_path);
+  int fds[2];
+  if (::pipe(fds) != 0) return read_msh_in_process(msh_path, verbose);
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]), ::close(fds[1]);
+    return read_msh_in_process(msh_path, verbose);
+  }
+  if (pid == 0) {  // child: read, send, leave without running the parent's exit handlers
+    ::close(fds[0]);
+    if (!verbose) {  // gmsh's assertion messages: the parent says what happened
+      const int null = ::open("/dev/null", O_WRONLY);
+      if (null >= 0) ::dup2(null, 2);
+    }
+    try {
+      const SurfaceMesh m = read_msh_in_process(msh_path, verbose);
+      const char ok = 0;
+      put_all(fds[1], &ok, 1);
+      const int64_t nn = m.num_nodes(), ne = m.num_elements();
+      put_all(fds[1], &nn, sizeof nn);
+      put_all(fds[1], m.x.data(), sizeof(double) * static_cast<std::size_t>(m.x.size()));
+      put_all(fds[1], &ne, sizeof ne);
+      if (ne > 0) put_all(fds[1], m.elems.data(), sizeof(Tri6) * m.elems.size());
+      put_text(fds[1], m.source);
+    } catch (const std::exception& e) {
+      const char bad = 1;
+      put_all(fds[1], &bad, 1);
+      put_text(fds[1], e.what());
+    }
+    ::close(fds[1]);
+    _exit(0);
+  }
+  ::close(fds[1]);
+  // some malformed files make gmsh loop for a very long time: a deadline of 60 s + 20 s per MB
+  std::error_code ec;
+  const double mb = static_cast<double>(std::filesystem::file_size(msh_path, ec)) / 1e6;
+  const double limit = 60 + 20 * (ec ? 0 : mb);
+  const auto t0 = std::chrono::steady_clock::now();
+  Bytes in;
+  char buf[1 << 16];
+  for (;;) {
+    const double left = limit - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    pollfd pfd{fds[0], POLLIN, 0};
+    const int pr = left > 0 ? ::poll(&pfd, 1, static_cast<int>(1000 * left) + 1) : 0;
+    if (pr < 0 && errno == EINTR) continue;
+    if (pr == 0) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, nullptr, 0);
+      ::close(fds[0]);
+      throw Error(msh_path, 0, "gmsh did not finish reading the file in " + std::to_string(int(limit)) +
+                                   " s: it is not a valid mesh file");
+    }
+    const ssize_t r = ::read(fds[0], buf, sizeof buf);
+    if (r == 0) break;
+    if (r < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    in.b.append(buf, static_cast<std::size_t>(r));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status))
+    throw Error(msh_path, 0, "gmsh crashed reading the file (signal " + std::to_string(WTERMSIG(status)) +
+                                 "): it is not a valid mesh file");
+  char kind = 2;
+  in.take(&kind);
+  std::string text;
+  if (kind == 1 && in.text(text)) throw Error(text);
+  SurfaceMesh m;
+  int64_t nn = 0, ne = 0;
+  bool ok = kind == 0 && in.take(&nn) && nn >= 0 && static_cast<uint64_t>(nn) <= in.b.size() / 24;
+  if (ok) {
+    m.x.resize(nn, 3);
+    ok = in.take(m.x.data(), static_cast<std::size_t>(m.x.size())) && in.take(&ne) && ne >= 0 &&
+         static_cast<uint64_t>(ne) <= in.b.size() / sizeof(Tri6);
+  }
+  if (ok) {
+    m.elems.resize(static_cast<std::size_t>(ne));
+    ok = in.take(m.elems.data(), m.elems.size()) && in.text(m.source);
+  }
+  if (!ok) throw Error(msh_path, 0, "reading the mesh failed (the reader process exited with status " +
+                                        std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+  return m;
 }
 
 void write_msh_from_geo(const std::string& geo_path, const std::string& msh_path, const GmshOptions& opt) {

@@ -27,7 +27,10 @@ struct GmshOptions {
 // its second-order triangles. Throws capsflow::Error naming the file.
 SurfaceMesh mesh_geo(const std::string& geo_path, const GmshOptions& opt = {});
 // Reads the type-9 triangles of a .msh file (any format gmsh reads). Throws capsflow::Error.
+// gmsh runs in a child process: its assertion failures on malformed files become errors too.
 SurfaceMesh read_msh(const std::string& msh_path, bool verbose = false);
+// The same in this process (a malformed file may abort it inside gmsh): for the fuzzing harness.
+SurfaceMesh read_msh_in_process(const std::string& msh_path, bool verbose = false);
 // Meshes geo and writes the result to msh_path (format from the extension) — for tests and tools.
 void write_msh_from_geo(const std::string& geo_path, const std::string& msh_path,
                         const GmshOptions& opt = {});
