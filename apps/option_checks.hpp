@@ -22,14 +22,19 @@ CLI::Validator number(Rule rule, const std::string& description) {
       description);
 }
 
-inline CLI::Validator positive() { return number([](double v) { return check::positive_message(v); }, "FINITE > 0"); }
+inline CLI::Validator positive() {
+  return number([](double v) { return check::positive_message(v); }, "FINITE > 0");
+}
 inline CLI::Validator non_negative() {
   return number([](double v) { return check::non_negative_message(v); }, "FINITE >= 0");
 }
-inline CLI::Validator finite() { return number([](double v) { return check::finite_message(v); }, "FINITE"); }
+inline CLI::Validator finite() {
+  return number([](double v) { return check::finite_message(v); }, "FINITE");
+}
 inline CLI::Validator range(double lo, double hi, bool lo_open = false, bool hi_open = false) {
-  return number([=](double v) { return check::range_message(v, lo, hi, lo_open, hi_open); },
-                std::string(lo_open ? "(" : "[") + check::show(lo) + ", " + check::show(hi) + (hi_open ? ")" : "]"));
+  return number(
+      [=](double v) { return check::range_message(v, lo, hi, lo_open, hi_open); },
+      std::string(lo_open ? "(" : "[") + check::show(lo) + ", " + check::show(hi) + (hi_open ? ")" : "]"));
 }
 
 }  // namespace capsflow::app::option_checks

@@ -30,8 +30,8 @@ std::string non_negative_message(double v) {
 std::string range_message(double v, double lo, double hi, bool lo_open, bool hi_open) {
   const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
   if (ok) return "";
-  return "must be in " + std::string(lo_open ? "(" : "[") + show(lo) + ", " + show(hi) + (hi_open ? ")" : "]") +
-         ", got " + show(v);
+  return "must be in " + std::string(lo_open ? "(" : "[") + show(lo) + ", " + show(hi) +
+         (hi_open ? ")" : "]") + ", got " + show(v);
 }
 
 namespace {
@@ -40,16 +40,22 @@ void raise(const std::string& where, const std::string& msg) {
 }
 }  // namespace
 
-void finite(const std::string& where, double v) { raise(where, finite_message(v)); }
-void positive(const std::string& where, double v) { raise(where, positive_message(v)); }
-void non_negative(const std::string& where, double v) { raise(where, non_negative_message(v)); }
+void finite(const std::string& where, double v) {
+  raise(where, finite_message(v));
+}
+void positive(const std::string& where, double v) {
+  raise(where, positive_message(v));
+}
+void non_negative(const std::string& where, double v) {
+  raise(where, non_negative_message(v));
+}
 void in_range(const std::string& where, double v, double lo, double hi, bool lo_open, bool hi_open) {
   raise(where, range_message(v, lo, hi, lo_open, hi_open));
 }
 void int_range(const std::string& where, long long v, long long lo, long long hi) {
   if (v < lo || v > hi)
-    throw Error(where + ": must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                std::to_string(v));
+    throw Error(where + ": must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                "], got " + std::to_string(v));
 }
 
 }  // namespace capsflow::check

@@ -13,7 +13,8 @@ void finite(const std::string& where, double v);
 void positive(const std::string& where, double v);      // finite, > 0
 void non_negative(const std::string& where, double v);  // finite, >= 0
 // finite, lo <= v <= hi; lo_open / hi_open make that end exclusive
-void in_range(const std::string& where, double v, double lo, double hi, bool lo_open = false, bool hi_open = false);
+void in_range(const std::string& where, double v, double lo, double hi, bool lo_open = false,
+              bool hi_open = false);
 void int_range(const std::string& where, long long v, long long lo, long long hi);
 
 // The message the checks above would throw for v, or "" if v passes (for CLI validators).

@@ -17,6 +17,7 @@ namespace {
 const char kMagic[9] = "CAPSCKP3";  // 3: identity, rows, dense-output history, checks
 
 // One field list for writing and reading (the same order both ways, by construction).
+// clang-format off
 template <class C, class F>
 void fields(C& c, F&& f) {
   f(c.scene_text); f(c.fingerprint);
@@ -30,6 +31,7 @@ void fields(C& c, F&& f) {
   f(c.next_output); f(c.next_vtk); f(c.volume_corrected); f(c.rejected); f(c.dt_cap);
   f(c.hist_t); f(c.hist_x); f(c.rows); f(c.checks);
 }
+// clang-format on
 
 struct Writer {
   std::ostream& o;
@@ -42,7 +44,8 @@ struct Writer {
       o.write(v.data(), static_cast<std::streamsize>(v.size()));
     } else if constexpr (std::is_same_v<T, Points>) {
       (*this)(static_cast<long>(v.rows()));
-      o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(sizeof(double) * v.size()));
+      o.write(reinterpret_cast<const char*>(v.data()),
+              static_cast<std::streamsize>(sizeof(double) * v.size()));
     } else {  // std::vector of any of the above
       (*this)(static_cast<uint64_t>(v.size()));
       for (const auto& e : v) (*this)(e);
@@ -55,7 +58,8 @@ struct Reader {
   std::size_t pos = 0;
   const std::string& name;
   void need(std::size_t n, const char* what) const {
-    if (n > b.size() - pos) throw Error(name, 0, std::string("truncated or corrupt checkpoint (") + what + ")");
+    if (n > b.size() - pos)
+      throw Error(name, 0, std::string("truncated or corrupt checkpoint (") + what + ")");
   }
   template <class T>
   void operator()(T& v) {
@@ -78,12 +82,14 @@ struct Reader {
       if (n < 0 || static_cast<uint64_t>(n) > (b.size() - pos) / (3 * sizeof(double)))
         throw Error(name, 0, "truncated or corrupt checkpoint (point count " + std::to_string(n) + ")");
       v.resize(n, 3);
-      if (n > 0) std::memcpy(v.data(), b.data() + pos, sizeof(double) * v.size());  // data() is null when empty
+      if (n > 0)
+        std::memcpy(v.data(), b.data() + pos, sizeof(double) * v.size());  // data() is null when empty
       pos += sizeof(double) * v.size();
     } else {
       uint64_t n = 0;
       (*this)(n);
-      if (n > b.size() - pos) throw Error(name, 0, "truncated or corrupt checkpoint (list length)");  // >= 1 byte each
+      if (n > b.size() - pos)
+        throw Error(name, 0, "truncated or corrupt checkpoint (list length)");  // >= 1 byte each
       v.clear();
       for (uint64_t k = 0; k < n; ++k) (*this)(v.emplace_back());
     }
@@ -93,7 +99,8 @@ struct Reader {
 // A checkpoint that reads but holds impossible values is damaged too.
 void sanity(const Checkpoint& c, const std::string& name) {
   auto bad = [&](const std::string& what) { throw Error(name, 0, "corrupt checkpoint (" + what + ")"); };
-  if (c.step < 0 || c.next_output < 0 || c.next_vtk < 0 || c.retries < 0 || c.rejected < 0) bad("a negative count");
+  if (c.step < 0 || c.next_output < 0 || c.next_vtk < 0 || c.retries < 0 || c.rejected < 0)
+    bad("a negative count");
   if (!std::isfinite(c.t) || c.t < 0) bad("time");
   if (!(std::isfinite(c.dt) && c.dt > 0) || !(std::isfinite(c.dt_prev) && c.dt_prev > 0)) bad("time step");
   if (!(std::isfinite(c.dt_cap) && c.dt_cap >= 0)) bad("step cap");
@@ -101,7 +108,8 @@ void sanity(const Checkpoint& c, const std::string& name) {
   if (c.x_prev.rows() != c.x.rows()) bad("position arrays of different sizes");
   if (c.hist_t.size() != c.hist_x.size()) bad("dense-output history");
   for (std::size_t k = 0; k < c.hist_t.size(); ++k) {
-    if (c.hist_x[k].rows() != c.x.rows() || !c.hist_x[k].allFinite() || !std::isfinite(c.hist_t[k])) bad("dense-output history");
+    if (c.hist_x[k].rows() != c.x.rows() || !c.hist_x[k].allFinite() || !std::isfinite(c.hist_t[k]))
+      bad("dense-output history");
     if (k > 0 && !(c.hist_t[k] > c.hist_t[k - 1])) bad("dense-output history times");
   }
 }
@@ -109,7 +117,8 @@ void sanity(const Checkpoint& c, const std::string& name) {
 }  // namespace
 
 const char* timeseries_header() {
-  return "t,D_xz,theta,alpha,delta,volume_change,area_change,centroid_drift,newton,krylov,fluid_solves,dt,wall_seconds,"
+  return "t,D_xz,theta,alpha,delta,volume_change,area_change,centroid_drift,newton,krylov,fluid_solves,dt,"
+         "wall_seconds,"
          "volume_corrected,residual,error_estimate,energy,min_angle_deg,max_aspect_ratio,checks";
 }
 
@@ -153,10 +162,13 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
 }
 
 Checkpoint read_checkpoint_bytes(const std::string& bytes, const std::string& name) {
-  if (bytes.size() < 8 || bytes.compare(0, 7, kMagic, 7) != 0) throw Error(name, 0, "not a capsflow checkpoint");
+  if (bytes.size() < 8 || bytes.compare(0, 7, kMagic, 7) != 0)
+    throw Error(name, 0, "not a capsflow checkpoint");
   if (bytes[7] != kMagic[7])
-    throw Error(name, 0, std::string("checkpoint format ") + bytes[7] + " (an older capsflow) has no record of its scene: " +
-                             "it cannot be resumed safely; start the run again");
+    throw Error(name, 0,
+                std::string("checkpoint format ") + bytes[7] +
+                    " (an older capsflow) has no record of its scene: " +
+                    "it cannot be resumed safely; start the run again");
   Checkpoint c;
   Reader r{bytes, 8, name};
   fields(c, r);

@@ -14,10 +14,10 @@ namespace capsflow::coupling {
 using meshes::Points;
 
 class DenseOutput {
-public:
+ public:
   explicit DenseOutput(int degree = 3) : degree_(degree) {}
-  void reset(double t, const Points& x);   // a new run: one state
-  void push(double t, const Points& x);    // the end state of an accepted step (t increasing)
+  void reset(double t, const Points& x);  // a new run: one state
+  void push(double t, const Points& x);   // the end state of an accepted step (t increasing)
   // Positions at t in [t_n, t_{n+1}] (the last accepted step); the end states exactly.
   Points at(double t) const;
   int degree() const { return degree_; }
@@ -26,7 +26,7 @@ public:
   const std::vector<Points>& states() const { return x_; }
   void restore(const std::vector<double>& t, const std::vector<Points>& x);
 
-private:
+ private:
   int degree_;
   std::vector<double> t_;
   std::vector<Points> x_;

@@ -42,8 +42,9 @@ void check_memory(const Scene& s, int nodes) {
   if (have > 0 && need > 0.8 * have) {
     std::ostringstream o;
     o.precision(3);
-    o << "flow.n = " << s.n << " with " << nodes << " nodes needs about " << need / 1e9 << " GB (estimated), but only "
-      << have / 1e9 << " GB of memory are available (a run may use 80 %): use a smaller flow.n";
+    o << "flow.n = " << s.n << " with " << nodes << " nodes needs about " << need / 1e9
+      << " GB (estimated), but only " << have / 1e9
+      << " GB of memory are available (a run may use 80 %): use a smaller flow.n";
     throw Error(o.str());
   }
 }

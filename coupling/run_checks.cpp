@@ -9,15 +9,17 @@
 
 namespace capsflow::coupling {
 
-double exploding_speed(const Scene& s) { return s.max_speed > 0 ? s.max_speed : s.box; }
+double exploding_speed(const Scene& s) {
+  return s.max_speed > 0 ? s.max_speed : s.box;
+}
 
 std::string step_problem(const Points& x_new, const Points& x_old, double dt, double max_speed) {
   if (!x_new.allFinite()) return "non-finite marker positions (the step blew up)";
   const double v = (x_new - x_old).rowwise().norm().maxCoeff() / dt;
   if (v > max_speed) {
     std::ostringstream o;
-    o << "exploding state: a marker moved at speed " << check::show(v) << " > checks.max_speed = " << max_speed
-      << " (2 x the wall speed by default)";
+    o << "exploding state: a marker moved at speed " << check::show(v)
+      << " > checks.max_speed = " << max_speed << " (2 x the wall speed by default)";
     return o.str();
   }
   return "";
@@ -31,7 +33,8 @@ void RunChecks::fail(const std::string& check, double t, double value, double th
   std::ostringstream o;
   o << "run check " << check << " failed at t = " << t << ": " << message;
   last_message_ = o.str();
-  auto it = std::find_if(failures_.begin(), failures_.end(), [&](const Failure& f) { return f.check == check; });
+  auto it =
+      std::find_if(failures_.begin(), failures_.end(), [&](const Failure& f) { return f.check == check; });
   if (it == failures_.end()) {
     Failure f;
     f.check = check;
@@ -47,41 +50,48 @@ void RunChecks::fail(const std::string& check, double t, double value, double th
     return;
   }
   ++it->outputs;
-  if (worse_is_larger ? value > it->worst_value : value < it->worst_value) it->worst_value = value, it->worst_t = t;
+  if (worse_is_larger ? value > it->worst_value : value < it->worst_value)
+    it->worst_value = value, it->worst_t = t;
 }
 
 std::string RunChecks::observe(const OutputSample& o, bool quiet) {
   std::string names;
   auto num = [](double v) { return check::show(v); };
   const bool finite = std::isfinite(o.D_xz) && std::isfinite(o.theta) && std::isfinite(o.volume_change) &&
-                      std::isfinite(o.area_change) && std::isfinite(o.energy) && std::isfinite(o.min_angle_deg) &&
-                      std::isfinite(o.max_aspect_ratio);
+                      std::isfinite(o.area_change) && std::isfinite(o.energy) &&
+                      std::isfinite(o.min_angle_deg) && std::isfinite(o.max_aspect_ratio);
   if (!finite) {
     fatal_ = true;
-    fail("non_finite", o.t, 1, 0, true, "non-finite diagnostics (D_xz, volume, area, energy or mesh quality)", quiet, names);
+    fail("non_finite", o.t, 1, 0, true, "non-finite diagnostics (D_xz, volume, area, energy or mesh quality)",
+         quiet, names);
     return names;
   }
   if (std::abs(o.volume_change) > s_.max_volume_change)
     fail("volume_change", o.t, std::abs(o.volume_change), s_.max_volume_change, true,
-         "|dV/V| = " + num(std::abs(o.volume_change)) + " > checks.volume_change = " + num(s_.max_volume_change), quiet, names);
+         "|dV/V| = " + num(std::abs(o.volume_change)) +
+             " > checks.volume_change = " + num(s_.max_volume_change),
+         quiet, names);
   if (std::abs(o.area_change) > s_.max_area_change)
     fail("area_change", o.t, std::abs(o.area_change), s_.max_area_change, true,
-         "|dA/A| = " + num(std::abs(o.area_change)) + " > checks.area_change = " + num(s_.max_area_change), quiet, names);
+         "|dA/A| = " + num(std::abs(o.area_change)) + " > checks.area_change = " + num(s_.max_area_change),
+         quiet, names);
   if (o.min_angle_deg < s_.min_angle_deg)
     fail("min_angle", o.t, o.min_angle_deg, s_.min_angle_deg, false,
-         "smallest element angle " + num(o.min_angle_deg) + " deg < checks.min_angle_deg = " + num(s_.min_angle_deg), quiet,
-         names);
+         "smallest element angle " + num(o.min_angle_deg) +
+             " deg < checks.min_angle_deg = " + num(s_.min_angle_deg),
+         quiet, names);
   if (o.max_aspect_ratio > s_.max_aspect_ratio)
     fail("aspect_ratio", o.t, o.max_aspect_ratio, s_.max_aspect_ratio, true,
-         "largest element aspect ratio " + num(o.max_aspect_ratio) + " > checks.aspect_ratio = " + num(s_.max_aspect_ratio),
+         "largest element aspect ratio " + num(o.max_aspect_ratio) +
+             " > checks.aspect_ratio = " + num(s_.max_aspect_ratio),
          quiet, names);
   if (o.inverted_elements > 0)
-    fail("inverted_elements", o.t, o.inverted_elements, 0, true, std::to_string(o.inverted_elements) + " inverted elements",
-         quiet, names);
+    fail("inverted_elements", o.t, o.inverted_elements, 0, true,
+         std::to_string(o.inverted_elements) + " inverted elements", quiet, names);
   if (last_energy_ > energy_floor_ && o.energy > s_.energy_growth * last_energy_)
     fail("energy_growth", o.t, o.energy / last_energy_, s_.energy_growth, true,
-         "the elastic energy grew by a factor " + num(o.energy / last_energy_) + " since the last output (> checks.energy_growth = " +
-             num(s_.energy_growth) + ")",
+         "the elastic energy grew by a factor " + num(o.energy / last_energy_) +
+             " since the last output (> checks.energy_growth = " + num(s_.energy_growth) + ")",
          quiet, names);
   last_energy_ = o.energy;
   return names;
@@ -96,9 +106,14 @@ nlohmann::json RunChecks::summary() const {
                      {"steady_window", s_.steady_window},     {"steady_tol", s_.steady_tol}};
   j["failed"] = nlohmann::json::array();
   for (const auto& f : failures_)
-    j["failed"].push_back({{"check", f.check}, {"first_t", f.first_t}, {"first_value", f.first_value},
-                           {"threshold", f.threshold}, {"worst_t", f.worst_t}, {"worst_value", f.worst_value},
-                           {"outputs", f.outputs}, {"message", f.message}});
+    j["failed"].push_back({{"check", f.check},
+                           {"first_t", f.first_t},
+                           {"first_value", f.first_value},
+                           {"threshold", f.threshold},
+                           {"worst_t", f.worst_t},
+                           {"worst_value", f.worst_value},
+                           {"outputs", f.outputs},
+                           {"message", f.message}});
   return j;
 }
 
@@ -150,7 +165,8 @@ nlohmann::json SteadyReport::json() const {
 SteadyReport steadiness(const std::vector<OutputSample>& series, double window, double tol) {
   SteadyReport r;
   std::ostringstream c;
-  c << "(max - min) of D_xz over the last " << 100 * window << " % of the run <= " << tol << " x its mean (>= 5 outputs)";
+  c << "(max - min) of D_xz over the last " << 100 * window << " % of the run <= " << tol
+    << " x its mean (>= 5 outputs)";
   r.criterion = c.str();
   if (series.empty()) {
     r.reason = "no outputs";
@@ -178,8 +194,8 @@ SteadyReport steadiness(const std::vector<OutputSample>& series, double window, 
   r.steady = spread <= tol * std::abs(r.D_mean);
   if (!r.steady) {
     std::ostringstream o;
-    o << "D_xz varies by " << spread << " (" << 100 * spread / std::abs(r.D_mean) << " % of its mean) over t = " << r.t0
-      << " to " << r.t1;
+    o << "D_xz varies by " << spread << " (" << 100 * spread / std::abs(r.D_mean)
+      << " % of its mean) over t = " << r.t0 << " to " << r.t1;
     r.reason = o.str();
   }
   return r;

@@ -38,20 +38,20 @@ struct OutputSample {
 };
 
 class RunChecks {
-public:
+ public:
   // energy_scale: E h A0 = A0 / G (energies below 1e-8 of it are not compared)
   RunChecks(const Scene& s, double energy_scale);
   // The checks failed at this output ("" if none), '+'-separated; warns on stderr the first
   // time a check fails (quiet = false).
   std::string observe(const OutputSample& o, bool quiet = false);
   bool failed() const { return !failures_.empty(); }
-  bool fatal() const { return fatal_; }            // non-finite diagnostics: the run cannot go on
+  bool fatal() const { return fatal_; }  // non-finite diagnostics: the run cannot go on
   const std::string& last_message() const { return last_message_; }  // of the latest failure
   nlohmann::json summary() const;
   std::string save() const;
   void load(const std::string& state);
 
-private:
+ private:
   struct Failure {
     std::string check;
     double first_t = 0, first_value = 0, threshold = 0, worst_t = 0, worst_value = 0;

@@ -24,8 +24,12 @@ Points curve(double t, double (*f)(double)) {
   x << f(t), 2 * f(t), 0, 1, f(0.5 * t), -f(t);
   return x;
 }
-double cubic(double t) { return 1 - 2 * t + 0.5 * t * t - 0.3 * t * t * t; }
-double smooth(double t) { return std::sin(3 * t); }
+double cubic(double t) {
+  return 1 - 2 * t + 0.5 * t * t - 0.3 * t * t * t;
+}
+double smooth(double t) {
+  return std::sin(3 * t);
+}
 }  // namespace
 
 TEST_CASE("dense output: exact for polynomials of its degree, O(h^4) for degree 3 on a smooth curve") {
@@ -162,8 +166,10 @@ TEST_CASE("checkpoint: round trip; damaged bytes are errors, never crashes or hu
     } catch (const Error&) {
     }
   }
-  CHECK_THROWS_WITH_AS(read_checkpoint_bytes("CAPSCKP2xxxx", "old"), doctest::Contains("older capsflow"), Error);
-  CHECK_THROWS_WITH_AS(read_checkpoint_bytes("garbage", "g"), doctest::Contains("not a capsflow checkpoint"), Error);
+  CHECK_THROWS_WITH_AS(read_checkpoint_bytes("CAPSCKP2xxxx", "old"), doctest::Contains("older capsflow"),
+                       Error);
+  CHECK_THROWS_WITH_AS(read_checkpoint_bytes("garbage", "g"), doctest::Contains("not a capsflow checkpoint"),
+                       Error);
 }
 
 TEST_CASE("run fingerprint: physics and mesh, not output or time settings") {
@@ -196,6 +202,7 @@ TEST_CASE("memory estimate grows with the grid; a run that cannot fit is refused
   if (have > 0) {
     MESSAGE("available memory " << have / 1e9 << " GB");
     s.n = 512, s.lambda = 2;  // 800 B x 512^3 = 107 GB
-    if (estimated_run_bytes(s, 2562) > have) CHECK_THROWS_WITH_AS(check_memory(s, 2562), doctest::Contains("GB"), Error);
+    if (estimated_run_bytes(s, 2562) > have)
+      CHECK_THROWS_WITH_AS(check_memory(s, 2562), doctest::Contains("GB"), Error);
   }
 }

@@ -6,6 +6,7 @@
 # Writes verification/results/dense_output/dense_output.{csv,json,png}.
 #   bash verification/dense_output/run_dense_output.sh
 set -euo pipefail
+PY=${PYTHON:-$(command -v /usr/bin/python3 || command -v python3)}  # Debian's, with matplotlib
 cd "$(dirname "$0")/../.."
 EXE=${CAPSFLOW:-build/apps/capsflow}
 WORK=${WORK:-out/dense_output}
@@ -18,4 +19,4 @@ run quadratic --dense-degree 2
 run linear --dense-degree 1
 run cut --cut-steps
 if [ "${REF:-1}" = 1 ]; then run reference --set time.adaptive=false --set time.dt=0.005; fi
-python3 verification/dense_output/compare.py "$WORK" "$RES"
+"$PY" verification/dense_output/compare.py "$WORK" "$RES"

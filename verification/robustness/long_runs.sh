@@ -7,6 +7,7 @@
 # long_runs.{csv,json,png}.
 #   bash verification/robustness/long_runs.sh            (~10 min each on one busy core)
 set -euo pipefail
+PY=${PYTHON:-$(command -v /usr/bin/python3 || command -v python3)}  # Debian's, with matplotlib
 cd "$(dirname "$0")/../.."
 EXE=${CAPSFLOW:-build/apps/capsflow}
 WORK=${WORK:-out/long_runs}
@@ -27,4 +28,4 @@ run() {
 run sphere_G0.1_t200 apps/scenes/sphere_nh_G0.1.toml --set time.t_end=200
 run spheroid0.3_G0.05_t100 apps/scenes/spheroid_0.3.toml --set shell.G=0.05 --set time.t_end=100 \
     --set time.integrator=rk2 --set time.adaptive=true --set time.tolerance=1e-3
-python3 verification/robustness/plot_long_runs.py "$RES"
+"$PY" verification/robustness/plot_long_runs.py "$RES"
