@@ -329,16 +329,21 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     st.rows.clear();
     last_checkpoint_t = st.t;
   };
-  // the last sound state (the end of a step whose outputs show no temporal blow-up: finite
-  // diagnostics, no energy blow-up), for a rollback (a smaller step cannot mend a mesh that is too
-  // coarse: inverted elements and poor angles are warnings only)
+  // A blown-up output (non-finite diagnostics, energy blow-up) sends the run back to the last
+  // sound state: the end of the last step whose outputs were neither blown up nor tangled
+  // (inverted elements). Tangling alone is a warning (a smaller step cannot mend a mesh too coarse
+  // for the deformation), but a rollback goes back to before it.
   Checkpoint good;
   std::size_t good_rows = 0;
   bool have_good = false;
-  const auto sound = [](const std::string& failed) {
-    for (const char* c : {"non_finite", "energy_growth"})
-      if (failed.find(c) != std::string::npos) return false;
-    return true;
+  const auto has = [](const std::string& failed, std::initializer_list<const char*> names) {
+    for (const char* c : names)
+      if (failed.find(c) != std::string::npos) return true;
+    return false;
+  };
+  const auto blown = [&](const std::string& failed) { return has(failed, {"non_finite", "energy_growth"}); };
+  const auto sound = [&](const std::string& failed) {
+    return !has(failed, {"non_finite", "energy_growth", "inverted_elements"});
   };
   auto summary = [&](const std::string& status, const RunFailure* failure) {
     CapsuleReport fin;
@@ -552,7 +557,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
         ++st.next_output;
         ++outputs;
         step_sound = step_sound && sound(last_failed);
-        if (!broken.empty() || !sound(last_failed)) {
+        if (!broken.empty() || blown(last_failed)) {
           if (broken.empty()) broken = checks.last_message();
           break;
         }

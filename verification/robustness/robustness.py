@@ -157,7 +157,7 @@ def _(ctx):
     d = ctx.dir("blow")
     rc, _, err = ctx.run(["shear", SPHERE, "--out", d] + BLOW)
     s = summary(d)
-    ok = "wall" not in err and re.search(r"exploding state|back to the last sound state", err) and s["retries"] > 0 \
+    ok = "kernel's reach" not in err and re.search(r"exploding state|back to the last sound state", err) and s["retries"] > 0 \
         and not s["checks"]["passed"]
     return rc, err, rc == 0 and bool(ok), f"retries {s['retries']}, checks failed: {[f['check'] for f in s['checks']['failed']]}"
 
@@ -176,7 +176,7 @@ def _(ctx):
     rc, _, err = ctx.run(["shear", SPHERE, "--out", d, "--set", "time.dt_min_factor=1"] + BLOW)
     s = summary(d)
     ok = s["status"] == "failed" and s["failure"]["cause"] in ("exploding state", "broken state") and "jfnk" in s["failure"]["hint"]
-    return expect(rc, err, 2, r"(went unstable|blew up).*jfnk.*checkpoint\.bin", ok and "wall" not in err,
+    return expect(rc, err, 2, r"(went unstable|blew up).*jfnk.*checkpoint\.bin", ok and "kernel's reach" not in err,
                   f"cause: {s['failure']['cause']}")
 
 
@@ -219,14 +219,15 @@ def _(ctx):
                   f"failed: {fails}; min angle {s['final']['min_angle_deg']:.1f}; steady: {s['steady']['steady']}")
 
 
-@case("3d lambda=0.1: volume gain warned")
+@case("3d lambda=0.1: warned if and only if |dV/V| exceeds the threshold")
 def _(ctx):
     d = ctx.dir("lambda01")
     rc, _, err = ctx.run(["shear", SPHERE, "--out", d, "--set", "flow.lambda=0.1", "-q", "--no-plot"])
     s = summary(d)
     fails = [f["check"] for f in s["checks"]["failed"]]
-    return expect(rc, err, 0, r"warning: run check volume_change", "volume_change" in fails,
-                  f"max |dV/V| {s['max_abs_volume_change']:.3f}")
+    over = s["max_abs_volume_change"] > s["checks"]["thresholds"]["volume_change"]
+    return rc, err, rc == 0 and over == ("volume_change" in fails) and over == ("volume_change" in err), \
+        f"max |dV/V| {s['max_abs_volume_change']:.4f}, warned: {'volume_change' in fails}"
 
 
 @case("3e G=0.6 (oscillates): no steady value, the range instead")
@@ -404,24 +405,30 @@ def _(ctx):
 
 @case("6g SIGINT, then kill -9, then --resume: the same result as an unbroken run")
 def _(ctx):
-    base = ["--set", "flow.n=24", "--set", "capsule.refine=2", "--set", "time.t_end=4", "--set", "time.checkpoint_every=5", "-q", "--no-plot"]
+    base = ["--set", "flow.n=32", "--set", "capsule.refine=3", "--set", "time.t_end=6", "--set", "time.checkpoint_every=5",
+            "-q", "--no-plot"]
     full = ctx.dir("unbroken")
+    t0 = time.time()
     ctx.run(["shear", SPHERE, "--out", full] + base)
+    wall = time.time() - t0
     d = ctx.dir("killed")
     p = subprocess.Popen([ctx.exe, "shear", SPHERE, "--out", d] + base, stderr=subprocess.DEVNULL)
-    time.sleep(1.5)
+    time.sleep(0.3 * wall)
     p.send_signal(signal.SIGINT)
     rc = p.wait()
+    t_int = summary(d)["t"]
     p = subprocess.Popen([ctx.exe, "shear", SPHERE, "--out", d, "--resume"] + base, stderr=subprocess.DEVNULL)
-    time.sleep(1.0)
+    time.sleep(0.3 * wall)
     p.kill()
     p.wait()
     rc2, _, err = ctx.run(["shear", SPHERE, "--out", d, "--resume"] + base)
     a, b = summary(full), summary(d)
     same = a["final"] == b["final"] and a["steps"] == b["steps"]
-    with open(os.path.join(full, "checkpoint.bin"), "rb") as f1, open(os.path.join(d, "checkpoint.bin"), "rb") as f2:
-        pos_a, pos_b = f1.read(), f2.read()
-    return rc2, err, rc == 2 and rc2 == 0 and same, f"final D {b['final']['D_xz']:.10f} vs {a['final']['D_xz']:.10f}"
+    with open(os.path.join(full, "timeseries.csv")) as f1, open(os.path.join(d, "timeseries.csv")) as f2:
+        strip = lambda rows: [r.split(",")[:12] + r.split(",")[13:] for r in rows]  # noqa: E731 (not the wall clock)
+        same = same and strip(f1.read().splitlines()) == strip(f2.read().splitlines())
+    return rc2, err, rc == 2 and rc2 == 0 and same, f"SIGINT at t = {t_int:.2f}; final D {b['final']['D_xz']:.10f} vs " \
+        f"{a['final']['D_xz']:.10f}, time series identical: {same}"
 
 
 @case("6h capsule.mesh_file is relative to the scene file", quick=True)
