@@ -9,18 +9,19 @@
 #include "meshes/triangle_quadrature.hpp"
 #include "shell/element_gather.hpp"
 #include "shell/element_pattern.hpp"
+#include "shell/shell_body.hpp"
 
 namespace capsflow::shell {
 
 using meshes::Points;
 
-class EnclosedVolume {
+class EnclosedVolume : public VolumeFunctional {
 public:
   explicit EnclosedVolume(const meshes::SurfaceMesh& mesh);
-  double volume(const Points& x) const;
-  double gradient(const Points& x, Points& g) const;  // returns V
+  double volume(const Points& x) const override;
+  double gradient(const Points& x, Points& g) const override;  // returns V
   // Hessian d^2V/dx^2 on the ElementPattern layout (same as ShellModel::tangent).
-  const SparseMatrix& hessian(const Points& x) const;
+  const SparseMatrix& hessian(const Points& x) const override;
 
 private:
   std::vector<meshes::Tri6> elems_;

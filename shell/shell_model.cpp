@@ -6,6 +6,7 @@
 
 #include "common/error.hpp"
 #include "shell/element_tangent.hpp"
+#include "shell/enclosed_volume.hpp"
 
 namespace capsflow::shell {
 
@@ -131,6 +132,10 @@ std::vector<Resultants<double>> ShellModel::element_resultants(const Points& x, 
     return 0;
   });
   return out;
+}
+
+std::unique_ptr<VolumeFunctional> ShellModel::make_volume() const {
+  return std::make_unique<EnclosedVolume>(reference_);
 }
 
 const SparseMatrix& ShellModel::tangent(const Points& x, Points* f, double* energy) const {

@@ -13,6 +13,7 @@
 #include "shell/element_kernel.hpp"
 #include "shell/element_pattern.hpp"
 #include "shell/material.hpp"
+#include "shell/shell_body.hpp"
 
 namespace capsflow::shell {
 
@@ -28,20 +29,22 @@ struct ShellOptions {
   BasisKind basis = BasisKind::Lagrange;
 };
 
-class ShellModel {
+class ShellModel : public ShellBody {
 public:
   ShellModel(const meshes::SurfaceMesh& reference, const ShellOptions& options);
 
-  int num_nodes() const { return reference_.num_nodes(); }
+  int num_nodes() const override { return reference_.num_nodes(); }
   int num_dofs() const { return 3 * num_nodes(); }
   const meshes::SurfaceMesh& reference() const { return reference_; }
   const ShellOptions& options() const { return opt_; }
 
-  double energy(const Points& x) const;
+  double energy(const Points& x) const override;
   // f = dE/dx (paper's internal force). Returns the energy.
-  double internal_force(const Points& x, Points& f) const;
+  double internal_force(const Points& x, Points& f) const override;
   // K = d^2E/dx^2 on a fixed sparsity pattern (built once). Optionally also f and E.
-  const SparseMatrix& tangent(const Points& x, Points* f = nullptr, double* energy = nullptr) const;
+  const SparseMatrix& tangent(const Points& x, Points* f = nullptr, double* energy = nullptr) const override;
+  std::unique_ptr<VolumeFunctional> make_volume() const override;  // an EnclosedVolume
+  const Points& reference_positions() const override { return reference_.x; }
 
   // Resultants, eta and energy density at every quadrature point of element e.
   std::vector<Resultants<double>> element_resultants(const Points& x, int e) const;

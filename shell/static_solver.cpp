@@ -46,8 +46,8 @@ std::vector<int> rigid_body_dofs(const Points& x) {
   return {3 * int(top), 3 * int(top) + 1, 3 * int(top) + 2, 3 * int(bottom), 3 * int(bottom) + 1, 3 * int(side) + 1};
 }
 
-StaticSolver::StaticSolver(const ShellModel& model, std::vector<int> fixed_dofs)
-    : model_(model), volume_(model.reference()), fixed_(model.num_dofs(), 0), lin_(std::make_unique<Linear>()) {
+StaticSolver::StaticSolver(const ShellBody& model, std::vector<int> fixed_dofs)
+    : model_(model), volume_(model.make_volume()), fixed_(model.num_dofs(), 0), lin_(std::make_unique<Linear>()) {
   for (int d : fixed_dofs) {
     if (d < 0 || d >= model.num_dofs()) throw Error("fixed dof " + std::to_string(d) + " out of range");
     fixed_[d] = 1;
@@ -62,7 +62,7 @@ double StaticSolver::residual(const Points& x, double pressure, Points& R) const
   const double fscale = R.cwiseAbs().maxCoeff();
   double gscale = 0;
   if (pressure != 0) {
-    volume_.gradient(x, g);
+    volume_->gradient(x, g);
     R -= pressure * g;
     gscale = std::abs(pressure) * g.cwiseAbs().maxCoeff();
   }
@@ -88,7 +88,7 @@ NewtonReport StaticSolver::solve(Points& x, StaticLoad& load, const NewtonOption
     model_.internal_force(y, f);
     double V = 0;
     if (load.control == LoadControl::None) g.setZero(y.rows(), 3);  // open surfaces: no volume
-    else V = volume_.gradient(y, g);
+    else V = volume_->gradient(y, g);
     R = f - q * g;
     if (load.dead) R -= *load.dead;
     auto r = flat(R);
@@ -125,7 +125,7 @@ NewtonReport StaticSolver::solve(Points& x, StaticLoad& load, const NewtonOption
     }
     // Jacobian A = K - p H with identity rows/columns on fixed dofs
     SparseMatrix A = model_.tangent(x);
-    if (p != 0) A -= p * volume_.hessian(x);
+    if (p != 0) A -= p * volume_->hessian(x);
     for (int col = 0; col < n; ++col)
       for (SparseMatrix::InnerIterator itr(A, col); itr; ++itr)
         if (fixed_[itr.row()] || fixed_[col]) itr.valueRef() = itr.row() == col ? 1.0 : 0.0;

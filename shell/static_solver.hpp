@@ -12,7 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "shell/enclosed_volume.hpp"
+#include "shell/enclosed_volume.hpp"  // (kept for users of the 6-node element)
+#include "shell/shell_body.hpp"
 #include "shell/shell_model.hpp"
 
 namespace capsflow::shell {
@@ -50,7 +51,7 @@ std::vector<int> rigid_body_dofs(const Points& x);
 
 class StaticSolver {
 public:
-  StaticSolver(const ShellModel& model, std::vector<int> fixed_dofs);
+  StaticSolver(const ShellBody& model, std::vector<int> fixed_dofs);
   ~StaticSolver();
   // Newton from x (updated in place). Never throws on non-convergence: see report.converged.
   NewtonReport solve(Points& x, StaticLoad& load, const NewtonOptions& opt = {});
@@ -59,8 +60,8 @@ public:
 
 private:
   struct Linear;
-  const ShellModel& model_;
-  EnclosedVolume volume_;
+  const ShellBody& model_;
+  std::unique_ptr<VolumeFunctional> volume_;
   std::vector<char> fixed_;
   std::unique_ptr<Linear> lin_;
 };

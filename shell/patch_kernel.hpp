@@ -1,0 +1,127 @@
+#pragma once
+// Element kernel for an element with any number of control points: x = sum_I N^I X_I with a basis
+// table (N, N_{,alpha}, N_{,alpha beta}) per quadrature point (the Loop subdivision patches; the
+// 6-node triangle is the case of 6 nodes, tested equal to its own kernel). It reuses the point
+// kernel of the 6-node element unchanged (kinematics.hpp; point_resultants, point_gradient and
+// closure_eta of element_kernel.hpp; the laws): the energy density depends on the nodes only
+// through the 15 surface quantities q = (a_1, a_2, a_{1,1}, a_{1,2}, a_{2,2}) = B X, so
+//   E_e = sum_k w_j Psi(q_k),   F_e = sum_k B_k^T Phi(q_k),   K_e = sum_k B_k^T (dPhi/dq) B_k,
+// Phi = w_j (G, H) from point_gradient (eq. 48 with 45-46), dPhi/dq by forward-mode automatic
+// differentiation in the 15 directions (as element_tangent_q for the 6-node element).
+#include <vector>
+
+#include <Eigen/Dense>
+#include <unsupported/Eigen/AutoDiff>
+
+#include "meshes/loop_patch.hpp"
+#include "meshes/triangle_quadrature.hpp"
+#include "shell/element_kernel.hpp"
+
+namespace capsflow::shell {
+
+using meshes::PatchTable;  // rows N, N_1, N_2, N_11, N_12, N_22; one column per control point
+using PatchNodes = Eigen::Matrix<double, Eigen::Dynamic, 3>;
+
+struct PatchRef {
+  std::vector<PatchTable> basis;  // at the quadrature points
+  std::vector<RefPoint> points;
+};
+
+// q at one point: (a_1, a_2, a_{1,1}, a_{1,2}, a_{2,2}), 3 components each.
+inline Eigen::Matrix<double, 15, 1> patch_q(const PatchTable& b, const PatchNodes& X) {
+  const Eigen::Matrix<double, 5, 3> Q = b.bottomRows<5>() * X;
+  Eigen::Matrix<double, 15, 1> q;
+  for (int r = 0; r < 5; ++r) q.segment<3>(3 * r) = Q.row(r).transpose();
+  return q;
+}
+
+inline PatchRef make_patch_ref(const PatchNodes& Xbar, std::vector<PatchTable> basis,
+                               const meshes::TriangleRule& rule, const std::vector<ThicknessPoint>& thick) {
+  PatchRef ref;
+  ref.basis = std::move(basis);
+  for (std::size_t k = 0; k < rule.points.size(); ++k)
+    ref.points.push_back(
+        make_ref_point(mid_surface_from_q<double>(patch_q(ref.basis[k], Xbar)), rule.points[k].w, thick));
+  return ref;
+}
+
+template <class Law>
+double patch_energy(const PatchNodes& X, const PatchRef& ref, const Law& law) {
+  double E = 0;
+  for (std::size_t k = 0; k < ref.points.size(); ++k) {
+    const MidSurface<double> s = mid_surface_from_q<double>(patch_q(ref.basis[k], X));
+    E += ref.points[k].w_j * point_resultants(s, ref.points[k], law, closure_eta(s, ref.points[k])).energy;
+  }
+  return E;
+}
+
+// F = dE/dX (n x 3); returns the element energy.
+template <class Law>
+double patch_force(const PatchNodes& X, const PatchRef& ref, const Law& law, PatchNodes& F) {
+  F.setZero(X.rows(), 3);
+  double E = 0;
+  for (std::size_t k = 0; k < ref.points.size(); ++k) {
+    const RefPoint& r = ref.points[k];
+    const PatchTable& b = ref.basis[k];
+    const MidSurface<double> s = mid_surface_from_q<double>(patch_q(b, X));
+    const Resultants<double> R = point_resultants(s, r, law, closure_eta(s, r));
+    E += r.w_j * R.energy;
+    Vec3<double> G[2], H[3];
+    point_gradient(s, R, EtaMode::Closure, G, H);
+    const Vec3<double> phi[5] = {G[0], G[1], H[0], H[1], H[2]};
+    for (int q = 0; q < 5; ++q) F += b.row(1 + q).transpose() * (r.w_j * phi[q]).transpose();
+  }
+  return E;
+}
+
+// K = d^2E/dX^2 (3n x 3n, dof 3 I + c); optionally F and E.
+template <class Law>
+void patch_tangent(const PatchNodes& X, const PatchRef& ref, const Law& law, Eigen::MatrixXd& K,
+                   PatchNodes* F = nullptr, double* energy = nullptr) {
+  using Dual15 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 15, 1>>;
+  const Eigen::Index n = X.rows();
+  K.setZero(3 * n, 3 * n);
+  if (F) F->setZero(n, 3);
+  double E = 0;
+  Eigen::Matrix<double, 15, Eigen::Dynamic> JB(15, 3 * n);
+  for (std::size_t k = 0; k < ref.points.size(); ++k) {
+    const RefPoint& r = ref.points[k];
+    const PatchTable& b = ref.basis[k];
+    const Eigen::Matrix<double, 15, 1> q0 = patch_q(b, X);
+    Eigen::Matrix<Dual15, 15, 1> q;
+    for (int i = 0; i < 15; ++i) q(i) = Dual15(q0(i), 15, i);
+    const MidSurface<Dual15> s = mid_surface_from_q<Dual15>(q);
+    const Resultants<Dual15> R = point_resultants(s, r, law, closure_eta(s, r));
+    Vec3<Dual15> G[2], H[3];
+    point_gradient(s, R, EtaMode::Closure, G, H);
+    E += r.w_j * R.energy.value();
+    Eigen::Matrix<double, 15, 15> J;  // d Phi / d q
+    Eigen::Matrix<double, 15, 1> phi;
+    for (int rr = 0; rr < 5; ++rr)
+      for (int c = 0; c < 3; ++c) {
+        const Dual15& g = rr < 2 ? G[rr](c) : H[rr - 2](c);
+        J.row(3 * rr + c) = r.w_j * g.derivatives().transpose();
+        phi(3 * rr + c) = r.w_j * g.value();
+      }
+    // JB = J B with B = b (x) I3 (rows 1..5 of the table); K += B^T JB
+    JB.setZero();
+    for (int sidx = 0; sidx < 5; ++sidx)
+      for (Eigen::Index I = 0; I < n; ++I) {
+        const double w = b(1 + sidx, I);
+        if (w == 0) continue;
+        for (int d = 0; d < 3; ++d) JB.col(3 * I + d) += w * J.col(3 * sidx + d);
+      }
+    for (Eigen::Index I = 0; I < n; ++I)
+      for (int rr = 0; rr < 5; ++rr) {
+        const double w = b(1 + rr, I);
+        if (w == 0) continue;
+        for (int c = 0; c < 3; ++c) {
+          K.row(3 * I + c) += w * JB.row(3 * rr + c);
+          if (F) (*F)(I, c) += w * phi(3 * rr + c);
+        }
+      }
+  }
+  if (energy) *energy = E;
+}
+
+}  // namespace capsflow::shell
