@@ -4,6 +4,7 @@
 //   capsflow inflate                                   # the paper's case: MR c1=20 c2=10, h=0.02
 //   capsflow inflate --law neo-hookean --E 3 --mode volume --meshes 128,512 --out out/nh
 //   capsflow inflate --json                            # one JSON object on stdout
+//   capsflow inflate --element subdivision --meshes 512,2048,8192   # Loop subdivision elements
 #include <iostream>
 #include <sstream>
 
@@ -15,7 +16,7 @@ namespace capsflow::app {
 namespace {
 
 struct InflateArgs {
-  std::string law = "mooney-rivlin", mode = "radius", out = "out/inflation", basis = "lagrange";
+  std::string law = "mooney-rivlin", mode = "radius", out = "out/inflation", basis = "lagrange", element = "p2";
   double c1 = 20, c2 = 10, E = -1, c11 = 10, thickness = 0.02, radius = 1.0, gamma_max = 5, rtol = 1e-10;
   std::vector<int> meshes = {128, 512, 2048};
   int steps = 16, quadrature = 2, layers = 3;
@@ -48,6 +49,7 @@ void run(const InflateArgs& a) {
   o.radius = a.radius;
   o.meshes = a.meshes;
   o.mode = verification::parse_inflation_mode(a.mode);
+  o.element = verification::parse_element_family(a.element);
   o.gamma_max = a.gamma_max;
   o.steps = a.steps;
   o.quadrature_degree = a.quadrature;
@@ -90,6 +92,9 @@ const RegisterCommand reg("inflate", "inflation of a sphere against the closed f
       ->capture_default_str();
   sub.add_option("--rtol", a->rtol, "Newton tolerance (relative residual)")->capture_default_str();
   sub.add_option("--basis", a->basis, "lagrange | pozrikidis")->capture_default_str();
+  sub.add_option("--element", a->element,
+                 "p2 (6-node triangles) | subdivision (Loop patches; --meshes counts control triangles)")
+      ->capture_default_str();
   sub.add_option("--out", a->out, "output directory")->capture_default_str();
   sub.add_flag("--json", a->json, "print one JSON object on stdout");
   sub.add_flag("--no-plot", a->no_plot, "skip the PNG plot");

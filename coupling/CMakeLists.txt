@@ -5,6 +5,8 @@ set(COUPLING_SOURCES
   indicator.cpp
   diagnostics.cpp
   shell_structure.cpp
+  subdivision_structure.cpp
+  capsule_body.cpp
   stokes_flow.cpp
   unsteady_flow.cpp
   ib_system.cpp
@@ -21,6 +23,8 @@ set(COUPLING_HEADERS
   diagnostics.hpp
   interface.hpp
   shell_structure.hpp
+  subdivision_structure.hpp
+  capsule_body.hpp
   stokes_flow.hpp
   unsteady_flow.hpp
   ib_system.hpp

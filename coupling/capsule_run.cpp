@@ -15,6 +15,7 @@
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "common/timer.hpp"
+#include "coupling/capsule_body.hpp"
 #include "coupling/diagnostics.hpp"
 #include "coupling/integrators.hpp"
 #include "coupling/shell_structure.hpp"
@@ -56,9 +57,9 @@ meshes::SurfaceMesh build_mesh(const Scene& s) {
 
 shell::ShellOptions shell_options(const Scene& s) {
   shell::ShellOptions o;
-  o.thickness = s.thickness;
+  o.thickness = scene_thickness(s);  // shell.thickness, or from shell.bending_modulus
   o.thickness_points = s.layers;
-  const double E = 1.0 / (s.G * s.thickness);  // G = mu gammadot a / (E h), eq. (72)
+  const double E = 1.0 / (s.G * o.thickness);  // G = mu gammadot a / (E h), eq. (72)
   if (s.law == "neo-hookean") o.material = shell::MooneyRivlin::neo_hookean(E);
   else if (s.law == "skalak") o.material = shell::Skalak{E, s.c11};
   else {
@@ -151,11 +152,16 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   fs::create_directories(dir / "snapshots");
   const std::string ckpt_path = (dir / "checkpoint.bin").string();
 
-  const meshes::SurfaceMesh mesh = build_mesh(scene);
   const fluid::Grid grid(scene.n, scene.n, scene.n, scene.box, scene.box, scene.box);
-  check_wall_clearance(grid, mesh.x, "capsule node");
-  ShellStructure body(mesh, shell_options(scene),
-                      scene.force == "paper" ? shell::IBForceMethod::Paper : shell::IBForceMethod::Nodal);
+  CapsuleBody capsule = make_capsule_body(scene, build_mesh(scene), shell_options(scene));  // shell.element
+  Structure& body = *capsule.structure;
+  const meshes::SurfaceMesh& mesh = capsule.surface;  // the 6-node mesh, or the sampled limit surface
+  const auto surface_x = [&](const Points& X) {
+    Points P;
+    body.surface_positions(X, P);
+    return P;
+  };
+  check_wall_clearance(grid, capsule.markers0, "capsule node");
   std::unique_ptr<FlowSolver> flow_ptr;
   if (scene.scheme == "paper") flow_ptr = make_paper_flow(grid, scene.Re, 1.0);
   else if (scene.Re > 0) flow_ptr = make_unsteady_flow(grid, scene.Re, 1.0);
@@ -174,8 +180,8 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   if (scene.volume_correction) vcorr = std::make_unique<VolumeCorrection>(mesh);  // V0 = the initial volume
 
   Checkpoint st;
-  st.x = mesh.x;
-  st.x_prev = mesh.x;
+  st.x = capsule.markers0;
+  st.x_prev = capsule.markers0;
   st.dt = st.dt_prev = scene.dt;
   std::vector<std::string> rows;  // timeseries lines (rewritten atomically at each output)
   const std::string header =
@@ -184,7 +190,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   meshes::PvdCollection pvd((dir / "capsule.pvd").string(), opt.resume);
   if (opt.resume) {
     st = read_checkpoint(ckpt_path, &flow);
-    if (st.x.rows() != mesh.num_nodes()) throw Error(ckpt_path, 0, "checkpoint does not match the scene's mesh");
+    if (st.x.rows() != body.num_markers()) throw Error(ckpt_path, 0, "checkpoint does not match the scene's mesh");
     integ.restore(st.integ);
     std::ifstream in(dir / "timeseries.csv");
     std::string line;
@@ -202,7 +208,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   double last_residual = 0, last_error = -1;
 
   auto output = [&](bool vtk) {
-    const CapsuleReport r = diag.measure(st.x, false);
+    const CapsuleReport r = diag.measure(surface_x(st.x), false);
     const PhaseTracker::Angles a = phase.update(r.alpha, r.theta, r.D_xz > 1e-9);
     std::ostringstream o;
     o << std::setprecision(10) << st.t << ',' << r.D_xz << ',' << a.theta << ',' << a.alpha << ',' << a.delta << ','
@@ -218,12 +224,12 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
       std::ostringstream name;
       name << "snapshots/capsule_" << std::setw(5) << std::setfill('0') << st.next_vtk << ".vtu";
       meshes::SurfaceMesh cur = mesh;
-      cur.x = st.x;
+      cur.x = surface_x(st.x);
       Points F;
       body.force(st.x, F);
       meshes::VtkData data;
-      data.add_point("force", F);
-      data.add_point("displacement", st.x - mesh.x);
+      if (F.rows() == cur.num_nodes()) data.add_point("force", F);  // (subdivision: forces live on the markers)
+      data.add_point("displacement", cur.x - mesh.x);
       meshes::write_vtu((dir / name.str()).string(), cur, data);
       pvd.add(st.t, name.str());
       pvd.write();
@@ -346,7 +352,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   if (opt.progress && tty) std::fprintf(stderr, "\n");
 
   // ---- summary ----
-  const CapsuleReport fin = diag.measure(st.x, true);
+  const CapsuleReport fin = diag.measure(surface_x(st.x), true);
   double Dsum = 0, thsum = 0, maxdv = 0;
   int cnt = 0;
   for (const auto& l : rows) {
@@ -368,6 +374,8 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   s["grid"] = scene.n;
   s["nodes"] = mesh.num_nodes();
   s["elements"] = mesh.num_elements();
+  s["element"] = scene.element;
+  s["markers"] = body.num_markers();
   s["integrator"] = scene.integrator;
   s["dt"] = scene.dt;
   s["t"] = st.t;

@@ -21,7 +21,9 @@ void IBSystem::set_viscosity_ratio(double lambda) {
 
 void IBSystem::update_viscosity(const Points& X) {
   if (lambda_ == 1.0) return;
-  indicator_function(flow_.grid(), *poisson_, body_.surface(), X, psi_);
+  Points Xs;
+  body_.surface_positions(X, Xs);
+  indicator_function(flow_.grid(), *poisson_, body_.surface(), Xs, psi_);
   psi_volume_ = indicator_volume(flow_.grid(), psi_);
   for (std::size_t i = 0; i < psi_.size(); ++i) mu_[i] = 1.0 + (lambda_ - 1.0) * psi_[i];  // eq. (3)
   flow_.set_viscosity(&mu_);

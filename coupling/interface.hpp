@@ -24,6 +24,9 @@ public:
   virtual const Eigen::SparseMatrix<double>* stiffness(const Points& /*X*/) { return nullptr; }
   // Surface for the indicator function and diagnostics (connectivity of the markers).
   virtual const meshes::SurfaceMesh& surface() const = 0;
+  // Node positions of surface() for marker positions X (the markers themselves unless the body's
+  // markers are not the surface's nodes, e.g. the control points of a subdivision shell).
+  virtual void surface_positions(const Points& X, Points& P) const { P = X; }
 };
 
 // What the structure side may know of the flow: the MAC velocity due to a MAC force field.

@@ -55,7 +55,10 @@ const std::map<std::string, std::map<std::string, Setter>>& keys() {
         {"c11", field(&Scene::c11)},
         {"c2_ratio", field(&Scene::c2_ratio)},
         {"layers", field(&Scene::layers)},
-        {"force", field(&Scene::force)}}},
+        {"force", field(&Scene::force)},
+        {"element", field(&Scene::element)},
+        {"markers", field(&Scene::markers)},
+        {"bending_modulus", field(&Scene::bending_modulus)}}},
       {"flow",
        {{"lambda", field(&Scene::lambda)}, {"Re", field(&Scene::Re)}, {"scheme", field(&Scene::scheme)}, {"n", field(&Scene::n)}, {"box", field(&Scene::box)}}},
       {"time",
@@ -163,6 +166,15 @@ void validate(const Scene& s) {
   if (!(s.c2_ratio >= 0)) bad("shell.c2_ratio", "must be >= 0");
   if (s.layers != 1 && s.layers != 3 && s.layers != 5) bad("shell.layers", "must be 1, 3 or 5");
   if (s.force != "nodal" && s.force != "paper") bad("shell.force", "expected nodal or paper");
+  if (s.element != "p2" && s.element != "subdivision") bad("shell.element", "expected p2 or subdivision");
+  if (s.markers != "control" && s.markers != "limit") bad("shell.markers", "expected control or limit");
+  if (!(s.bending_modulus >= 0)) bad("shell.bending_modulus", "must be >= 0 (0: bending from shell.thickness)");
+  if (s.bending_modulus > 0 && !(3 * std::sqrt(s.bending_modulus) < 0.5))
+    bad("shell.bending_modulus", "gives a thickness 3 sqrt(K_b) >= 0.5a (K_b must be < 0.0278 E h a^2)");
+  if (s.element == "subdivision" && s.force == "paper")
+    bad("shell.force", "the paper's redistribution (66) is for the 6-node element; use nodal with subdivision");
+  if (s.element == "subdivision" && s.volume_correction)
+    bad("time.volume_correction", "is not available with shell.element = subdivision");
   if (!(s.lambda > 0)) bad("flow.lambda", "must be positive");
   if (!(s.Re >= 0)) bad("flow.Re", "must be >= 0");
   if (s.n < 8 || s.n > 512) bad("flow.n", "must be between 8 and 512");
@@ -206,7 +218,8 @@ std::string scene_to_toml(const Scene& s) {
     << "\nbase = \"" << s.base << "\"\nrefine = " << s.refine << "\nmesh_file = \"" << s.mesh_file
     << "\"\ntheta0 = " << num(s.theta0) << "\n\n[shell]\nlaw = \"" << s.law << "\"\nG = " << num(s.G) << "\nthickness = " << num(s.thickness)
     << "\nc11 = " << num(s.c11) << "\nc2_ratio = " << num(s.c2_ratio) << "\nlayers = " << s.layers << "\nforce = \"" << s.force
-    << "\"\n\n[flow]\nlambda = " << num(s.lambda) << "\nRe = " << num(s.Re) << "\nscheme = \"" << s.scheme << "\"\nn = " << s.n << "\nbox = " << num(s.box)
+    << "\"\nelement = \"" << s.element << "\"\nmarkers = \"" << s.markers << "\"\nbending_modulus = " << num(s.bending_modulus)
+    << "\n\n[flow]\nlambda = " << num(s.lambda) << "\nRe = " << num(s.Re) << "\nscheme = \"" << s.scheme << "\"\nn = " << s.n << "\nbox = " << num(s.box)
     << "\n\n[time]\nintegrator = \"" << s.integrator << "\"\ndt = " << num(s.dt) << "\nt_end = " << num(s.t_end)
     << "\noutput_every = " << num(s.output_every) << "\nvtk_every = " << num(s.vtk_every) << "\ncheckpoint_every = " << s.checkpoint_every
     << "\nnewton_tol = " << num(s.newton_tol) << "\nkrylov_rtol = " << num(s.krylov_rtol) << "\nrefresh_every = " << s.refresh_every

@@ -25,6 +25,9 @@ struct Scene {
   double c2_ratio = 0.0;            // Mooney-Rivlin c2 / c1
   int layers = 3;                   // Simpson points through the thickness (1 = membrane)
   std::string force = "nodal";      // nodal | paper (eq. 66)
+  std::string element = "p2";       // p2 (6-node triangles) | subdivision (Loop patches, docs/shell.md)
+  std::string markers = "control";  // subdivision: IB markers at the control points | limit points
+  double bending_modulus = 0;       // K_b / (E h a^2) > 0 sets thickness = 3 sqrt(K_b) (0: use thickness)
   // [flow]
   double lambda = 1.0;              // viscosity ratio (3)
   double Re = 0.0;                  // Reynolds number (73); 0 = Stokes (the exact fast path)

@@ -13,10 +13,13 @@
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "common/timer.hpp"
+#include "meshes/control_mesh.hpp"
+#include "meshes/loop_patch.hpp"
 #include "meshes/sphere.hpp"
 #include "meshes/vtk.hpp"
 #include "shell/enclosed_volume.hpp"
 #include "shell/static_solver.hpp"
+#include "shell/subdivision_shell.hpp"
 #include "shell/thickness_rule.hpp"
 #include "verification/plotting.hpp"
 
@@ -30,6 +33,14 @@ InflationMode parse_inflation_mode(const std::string& s) {
   if (s == "volume") return InflationMode::Volume;
   throw Error("--mode: expected radius, pressure or volume, got '" + s + "'");
 }
+
+ElementFamily parse_element_family(const std::string& s) {
+  if (s == "p2") return ElementFamily::P2;
+  if (s == "subdivision") return ElementFamily::Subdivision;
+  throw Error("--element: expected p2 or subdivision, got '" + s + "'");
+}
+
+std::string to_string(ElementFamily e) { return e == ElementFamily::P2 ? "p2" : "subdivision"; }
 
 std::string to_string(InflationMode m) {
   return m == InflationMode::Radius ? "radius" : m == InflationMode::Pressure ? "pressure" : "volume";
@@ -66,27 +77,37 @@ InflationMeshResult run_mesh(const InflationOptions& o, int elements, std::ostre
   Timer timer;
   InflationMeshResult res;
   const meshes::SurfaceMesh mesh = meshes::make_sphere_with_elements(elements, o.radius);
-  res.elements = mesh.num_elements();
-  res.nodes = mesh.num_nodes();
   shell::ShellOptions so;
   so.thickness = o.thickness;
   so.material = o.material;
   so.quadrature_degree = o.quadrature_degree;
   so.thickness_points = o.thickness_points;
   so.basis = o.basis;
-  const shell::ShellModel model(mesh, so);
-  const shell::EnclosedVolume volume(mesh);
-  const double V0 = volume.volume(mesh.x);
+  std::unique_ptr<shell::ShellBody> body;
+  if (o.element == ElementFamily::P2) {
+    body = std::make_unique<shell::ShellModel>(mesh, so);
+  } else {  // control triangles = the vertex triangles; the limit surface through the sphere's vertices
+    meshes::ControlMesh c = meshes::control_mesh_from(mesh, false);
+    c.x = meshes::interpolating_control_points(c, c.x);
+    body = std::make_unique<shell::SubdivisionShell>(c, so);
+  }
+  const shell::ShellBody& model = *body;
+  const std::unique_ptr<shell::VolumeFunctional> vol = model.make_volume();
+  const shell::VolumeFunctional& volume = *vol;
+  const Points& X0 = model.reference_positions();
+  res.elements = mesh.num_elements();
+  res.nodes = model.num_nodes();
+  const double V0 = volume.volume(X0);
   std::unique_ptr<shell::StaticSolver> solver;
   if (o.mode != InflationMode::Radius)
-    solver = std::make_unique<shell::StaticSolver>(model, shell::rigid_body_dofs(mesh.x));
-  Points x = mesh.x, f, g;
+    solver = std::make_unique<shell::StaticSolver>(model, shell::rigid_body_dofs(X0));
+  Points x = X0, f, g;
   double gamma_prev = 1.0, p_prev = 0.0;
   for (int k = 1; k <= o.steps; ++k) {
     const double gamma = 1.0 + k * (o.gamma_max - 1.0) / o.steps;
     InflationPoint pt;
     if (o.mode == InflationMode::Radius) {
-      x = gamma * mesh.x;
+      x = gamma * X0;
       model.internal_force(x, f);
       const double V = volume.gradient(x, g);
       double fx = 0, fn = 0, gn = 0;
@@ -122,7 +143,13 @@ InflationMeshResult run_mesh(const InflationOptions& o, int elements, std::ostre
         res.message = "gamma = " + std::to_string(gamma) + ": " + rep.message;
         if (!o.failure_dir.empty()) {
           meshes::SurfaceMesh last = mesh;
-          last.x = x;
+          if (const auto* sub = dynamic_cast<const shell::SubdivisionShell*>(body.get())) {
+            meshes::LimitSampling ls = meshes::sample_limit_surface(sub->surface());
+            last = ls.mesh;
+            last.x = ls.P * x;
+          } else {
+            last.x = x;
+          }
           const std::string path = o.failure_dir + "/failed_" + std::to_string(elements) + ".vtu";
           meshes::write_vtu(path, last);
           res.message += "; last state written to " + path;
@@ -185,7 +212,8 @@ InflationResult run_inflation(const InflationOptions& opt, std::ostream* log) {
 }
 
 void print_inflation_table(const InflationResult& r, std::ostream& os) {
-  os << "inflation of a sphere, law " << shell::material_name(r.options.material)
+  os << "inflation of a sphere, " << to_string(r.options.element) << " elements, law "
+     << shell::material_name(r.options.material)
      << ", h/R = " << r.options.thickness / r.options.radius << ", mode " << to_string(r.options.mode)
      << ", gamma 1.." << r.options.gamma_max << ", quadrature degree " << r.options.quadrature_degree << ", "
      << r.options.thickness_points << " layers\n"
@@ -215,6 +243,7 @@ void print_inflation_table(const InflationResult& r, std::ostream& os) {
 
 std::string inflation_json(const InflationResult& r) {
   nlohmann::json j;
+  j["element"] = to_string(r.options.element);
   j["law"] = shell::material_name(r.options.material);
   j["thickness"] = r.options.thickness;
   j["radius"] = r.options.radius;

@@ -17,7 +17,15 @@ enum class InflationMode { Radius, Pressure, Volume };
 InflationMode parse_inflation_mode(const std::string& s);
 std::string to_string(InflationMode m);
 
+// Element family: the 6-node triangles, or Loop subdivision patches on a control mesh with the
+// given number of triangles (the vertex triangles of the same sphere generator; control points
+// chosen so that the limit surface passes through the sphere's vertices).
+enum class ElementFamily { P2, Subdivision };
+ElementFamily parse_element_family(const std::string& s);  // "p2" | "subdivision"
+std::string to_string(ElementFamily e);
+
 struct InflationOptions {
+  ElementFamily element = ElementFamily::P2;
   shell::Material material = shell::MooneyRivlin{20.0, 10.0};
   double thickness = 0.02;      // h-bar
   double radius = 1.0;          // R-bar

@@ -1,0 +1,28 @@
+#pragma once
+// The immersed capsule of a scene, for either element family (shell.element): the Structure, its
+// initial marker positions and the reference surface (6-node) used by the diagnostics and output.
+//  * "p2": the 6-node shell on the scene's mesh; markers = its nodes.
+//  * "subdivision": each 6-node element split into its 4 vertex/mid-node triangles (the same node
+//    count), control points chosen so that the limit surface passes through the mesh's nodes;
+//    markers per shell.markers (coupling/subdivision_structure.hpp).
+#include <memory>
+
+#include "coupling/interface.hpp"
+#include "coupling/scene.hpp"
+#include "shell/shell_model.hpp"
+
+namespace capsflow::coupling {
+
+struct CapsuleBody {
+  std::unique_ptr<Structure> structure;
+  Points markers0;              // initial marker positions
+  meshes::SurfaceMesh surface;  // reference surface for diagnostics and VTK (nodes: surface_positions)
+};
+
+CapsuleBody make_capsule_body(const Scene& s, const meshes::SurfaceMesh& mesh, const shell::ShellOptions& opt);
+
+// Shell thickness of a scene: shell.thickness, or 3 sqrt(shell.bending_modulus) when that is set
+// (K_b = E h^3 / 9 for the incompressible shell and E h = 1/G, so K_b / (E h a^2) = h^2 / 9).
+double scene_thickness(const Scene& s);
+
+}  // namespace capsflow::coupling
