@@ -1,7 +1,7 @@
 # verification: analytic and published benchmarks, convergence studies, run-time-vs-error
 # benchmarks. Library used by the capsflow subcommands (inflate, bench ...) and by ctest.
 capsflow_add_module(verification
-  SOURCES plotting.cpp inflation/inflation.cpp bending/bending.cpp
+  SOURCES plotting.cpp inflation/inflation.cpp bending/bending.cpp bending/subdivision_bending.cpp
   HEADERS plotting.hpp
   DEPS capsflow::shell capsflow::meshes capsflow::common nlohmann_json::nlohmann_json)
 target_compile_definitions(capsflow_verification PRIVATE
@@ -13,6 +13,14 @@ capsflow_add_tests(verification_inflation LABEL verification TIMEOUT 600
   SOURCES inflation/test_inflation.cpp
   DEPS capsflow::verification)
 
+capsflow_add_tests(verification_inflation_subdivision LABEL verification TIMEOUT 600
+  SOURCES inflation/test_inflation_subdivision.cpp
+  DEPS capsflow::verification)
+
 capsflow_add_tests(verification_bending LABEL verification TIMEOUT 300
   SOURCES bending/test_bending.cpp
+  DEPS capsflow::verification)
+
+capsflow_add_tests(verification_bending_subdivision LABEL verification TIMEOUT 300
+  SOURCES bending/test_subdivision_bending.cpp
   DEPS capsflow::verification)

@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 CF=${1:-build/apps/capsflow}
 MODE=${2:-full}
-R=verification/results/shear/subdivision
+R=${OUT:-verification/results/shear/subdivision}
 mkdir -p "$R"
 N=64 K=3
 [ "$MODE" = quick ] && N=32 K=2
