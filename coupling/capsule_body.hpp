@@ -21,6 +21,12 @@ struct CapsuleBody {
 
 CapsuleBody make_capsule_body(const Scene& s, const meshes::SurfaceMesh& mesh, const shell::ShellOptions& opt);
 
+// The capsule's 6-node mesh of a scene (generated shape or mesh_file, rotated by theta0), centred in the box.
+meshes::SurfaceMesh scene_capsule_mesh(const Scene& s);
+
+// The shell of a scene: law and E from shell.G (G = mu gammadot a / (E h), eq. 72), thickness, layers.
+shell::ShellOptions scene_shell_options(const Scene& s);
+
 // Shell thickness of a scene: shell.thickness, or 3 sqrt(shell.bending_modulus) when that is set
 // (K_b = E h^3 / 9 for the incompressible shell and E h = 1/G, so K_b / (E h a^2) = h^2 / 9).
 double scene_thickness(const Scene& s);

@@ -35,40 +35,6 @@ namespace {
 
 std::atomic<bool> g_stop{false};
 
-meshes::SurfaceMesh build_mesh(const Scene& s) {
-  meshes::SurfaceMesh m;
-  if (!s.mesh_file.empty()) {
-    m = meshes::read_msh(s.mesh_file);
-    meshes::check_mesh(m);
-    if (s.theta0 != 0) meshes::rotate_about_y(m, s.theta0);
-  } else {
-    meshes::ShapeSpec spec;
-    spec.shape = meshes::parse_shape(s.shape);
-    spec.ratio = s.ratio;
-    spec.base = meshes::parse_sphere_base(s.base);
-    spec.refine = s.refine;
-    spec.theta0 = s.theta0;
-    m = meshes::make_shape(spec);
-  }
-  const Eigen::RowVector3d centre(0.5 * s.box, 0.5 * s.box, 0.0);  // box centre; walls at z = +-box/2
-  m.x.rowwise() += centre;
-  return m;
-}
-
-shell::ShellOptions shell_options(const Scene& s) {
-  shell::ShellOptions o;
-  o.thickness = scene_thickness(s);  // shell.thickness, or from shell.bending_modulus
-  o.thickness_points = s.layers;
-  const double E = 1.0 / (s.G * o.thickness);  // G = mu gammadot a / (E h), eq. (72)
-  if (s.law == "neo-hookean") o.material = shell::MooneyRivlin::neo_hookean(E);
-  else if (s.law == "skalak") o.material = shell::Skalak{E, s.c11};
-  else {
-    const double c1 = E / (6.0 * (1.0 + s.c2_ratio));  // same small-strain modulus E = 6 (c1 + c2)
-    o.material = shell::MooneyRivlin{c1, s.c2_ratio * c1};
-  }
-  return o;
-}
-
 // ---- checkpoint (binary, written atomically) ----
 struct Checkpoint {
   long step = 0;
@@ -153,7 +119,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   const std::string ckpt_path = (dir / "checkpoint.bin").string();
 
   const fluid::Grid grid(scene.n, scene.n, scene.n, scene.box, scene.box, scene.box);
-  CapsuleBody capsule = make_capsule_body(scene, build_mesh(scene), shell_options(scene));  // shell.element
+  CapsuleBody capsule = make_capsule_body(scene, scene_capsule_mesh(scene), scene_shell_options(scene));  // shell.element
   Structure& body = *capsule.structure;
   const meshes::SurfaceMesh& mesh = capsule.surface;  // the 6-node mesh, or the sampled limit surface
   const auto surface_x = [&](const Points& X) {

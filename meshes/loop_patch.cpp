@@ -1,6 +1,7 @@
 #include "meshes/loop_patch.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "common/error.hpp"
@@ -242,6 +243,28 @@ PatchTable LoopSurface::eval(int k, double v, double w) const {
   PatchTable out;
   evaluate(M, local.at(p.corners[0]), local.at(p.corners[1]), local.at(p.corners[2]), v, w, 1.0, 0, out);
   return out;
+}
+
+TriangleRule irregular_patch_rule(const TriangleRule& base, int levels) {
+  TriangleRule r;
+  r.degree = base.degree;
+  // the base rule on the triangle (p0, p1, p2) of the reference triangle
+  auto add = [&](const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, const Eigen::Vector2d& p2) {
+    const double J = std::abs((p1 - p0).x() * (p2 - p0).y() - (p1 - p0).y() * (p2 - p0).x());  // 2 x area
+    for (const QuadPoint& q : base.points) {
+      const Eigen::Vector2d p = p0 + q.xi1 * (p1 - p0) + q.xi2 * (p2 - p0);
+      r.points.push_back({p.x(), p.y(), q.w * J});
+    }
+  };
+  double s = 1.0;
+  for (int l = 0; l < levels; ++l, s *= 0.5) {
+    const double h = 0.5 * s;
+    add({h, 0}, {s, 0}, {h, h});  // the sub-patch at B
+    add({0, h}, {h, h}, {0, s});  // at C
+    add({h, 0}, {h, h}, {0, h});  // the middle one
+  }
+  add({0, 0}, {s, 0}, {0, s});  // the corner left at A
+  return r;
 }
 
 Eigen::Vector2d LoopSurface::patch_params(int k, const Eigen::Vector3d& b) const {

@@ -27,6 +27,7 @@
 #include <Eigen/Sparse>
 
 #include "meshes/control_mesh.hpp"
+#include "meshes/triangle_quadrature.hpp"
 
 namespace capsflow::meshes {
 
@@ -66,6 +67,12 @@ private:
   std::vector<LoopPatch> patches_;
   std::vector<std::vector<int>> vt_;  // triangles around each control point
 };
+
+// Quadrature for a patch with an extraordinary corner A: its surface is polynomial on each sub-patch
+// of the subdivision (the three triangles away from A at each level), so the base rule is applied
+// on each of them down to `levels` levels and on the remaining corner triangle (area 4^-levels of
+// the patch). levels = 0 is the base rule.
+TriangleRule irregular_patch_rule(const TriangleRule& base, int levels);
 
 // The limit surface sampled as a 6-node mesh: one quadratic element per patch, vertex nodes at
 // the limit points of the control vertices (same indices as the control points), mid nodes at the

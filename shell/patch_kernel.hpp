@@ -23,70 +23,85 @@ using meshes::PatchTable;  // rows N, N_1, N_2, N_11, N_12, N_22; one column per
 using PatchNodes = Eigen::Matrix<double, Eigen::Dynamic, 3>;
 
 struct PatchRef {
-  std::vector<PatchTable> basis;  // at the quadrature points
+  const std::vector<PatchTable>* basis = nullptr;  // at the quadrature points (regular patches share one)
   std::vector<RefPoint> points;
 };
 
 // q at one point: (a_1, a_2, a_{1,1}, a_{1,2}, a_{2,2}), 3 components each.
-inline Eigen::Matrix<double, 15, 1> patch_q(const PatchTable& b, const PatchNodes& X) {
-  const Eigen::Matrix<double, 5, 3> Q = b.bottomRows<5>() * X;
+template <class B, class X>
+Eigen::Matrix<double, 15, 1> patch_q(const B& b, const X& x) {
+  const Eigen::Matrix<double, 5, 3> Q = b.template bottomRows<5>() * x;
   Eigen::Matrix<double, 15, 1> q;
-  for (int r = 0; r < 5; ++r) q.segment<3>(3 * r) = Q.row(r).transpose();
+  for (int r = 0; r < 5; ++r) q.template segment<3>(3 * r) = Q.row(r).transpose();
   return q;
 }
 
-inline PatchRef make_patch_ref(const PatchNodes& Xbar, std::vector<PatchTable> basis,
+// basis must outlive the PatchRef.
+inline PatchRef make_patch_ref(const PatchNodes& Xbar, const std::vector<PatchTable>& basis,
                                const meshes::TriangleRule& rule, const std::vector<ThicknessPoint>& thick) {
   PatchRef ref;
-  ref.basis = std::move(basis);
+  ref.basis = &basis;
   for (std::size_t k = 0; k < rule.points.size(); ++k)
-    ref.points.push_back(
-        make_ref_point(mid_surface_from_q<double>(patch_q(ref.basis[k], Xbar)), rule.points[k].w, thick));
+    ref.points.push_back(make_ref_point(mid_surface_from_q<double>(patch_q(basis[k], Xbar)), rule.points[k].w, thick));
   return ref;
 }
 
-template <class Law>
-double patch_energy(const PatchNodes& X, const PatchRef& ref, const Law& law) {
+// The kernels below take the number of control points N as a template argument: 12 for a regular
+// patch (fixed sizes, no allocation), Eigen::Dynamic for the others; same arithmetic either way.
+template <int N>
+using PatchBasisN = Eigen::Map<const Eigen::Matrix<double, 6, N>>;
+template <int N>
+using PatchNodesN = Eigen::Matrix<double, N, 3>;
+
+template <int N>
+PatchBasisN<N> patch_basis(const PatchTable& b) {
+  return PatchBasisN<N>(b.data(), 6, b.cols());
+}
+
+template <int N = Eigen::Dynamic, class Law>
+double patch_energy(const PatchNodesN<N>& X, const PatchRef& ref, const Law& law) {
   double E = 0;
   for (std::size_t k = 0; k < ref.points.size(); ++k) {
-    const MidSurface<double> s = mid_surface_from_q<double>(patch_q(ref.basis[k], X));
+    const MidSurface<double> s = mid_surface_from_q<double>(patch_q(patch_basis<N>((*ref.basis)[k]), X));
     E += ref.points[k].w_j * point_resultants(s, ref.points[k], law, closure_eta(s, ref.points[k])).energy;
   }
   return E;
 }
 
 // F = dE/dX (n x 3); returns the element energy.
-template <class Law>
-double patch_force(const PatchNodes& X, const PatchRef& ref, const Law& law, PatchNodes& F) {
+template <int N = Eigen::Dynamic, class Law>
+double patch_force(const PatchNodesN<N>& X, const PatchRef& ref, const Law& law, PatchNodesN<N>& F) {
   F.setZero(X.rows(), 3);
   double E = 0;
   for (std::size_t k = 0; k < ref.points.size(); ++k) {
     const RefPoint& r = ref.points[k];
-    const PatchTable& b = ref.basis[k];
+    const PatchBasisN<N> b = patch_basis<N>((*ref.basis)[k]);
     const MidSurface<double> s = mid_surface_from_q<double>(patch_q(b, X));
     const Resultants<double> R = point_resultants(s, r, law, closure_eta(s, r));
     E += r.w_j * R.energy;
     Vec3<double> G[2], H[3];
     point_gradient(s, R, EtaMode::Closure, G, H);
-    const Vec3<double> phi[5] = {G[0], G[1], H[0], H[1], H[2]};
-    for (int q = 0; q < 5; ++q) F += b.row(1 + q).transpose() * (r.w_j * phi[q]).transpose();
+    Eigen::Matrix<double, 5, 3> phi;
+    phi << G[0].transpose(), G[1].transpose(), H[0].transpose(), H[1].transpose(), H[2].transpose();
+    F.noalias() += b.template bottomRows<5>().transpose() * (r.w_j * phi);
   }
   return E;
 }
 
 // K = d^2E/dX^2 (3n x 3n, dof 3 I + c); optionally F and E.
-template <class Law>
-void patch_tangent(const PatchNodes& X, const PatchRef& ref, const Law& law, Eigen::MatrixXd& K,
-                   PatchNodes* F = nullptr, double* energy = nullptr) {
+template <int N = Eigen::Dynamic, class Law>
+void patch_tangent(const PatchNodesN<N>& X, const PatchRef& ref, const Law& law, Eigen::MatrixXd& K,
+                   PatchNodesN<N>* F = nullptr, double* energy = nullptr) {
   using Dual15 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 15, 1>>;
+  constexpr int M = N == Eigen::Dynamic ? Eigen::Dynamic : 3 * N;
   const Eigen::Index n = X.rows();
-  K.setZero(3 * n, 3 * n);
+  Eigen::Matrix<double, M, M> Kl = Eigen::Matrix<double, M, M>::Zero(3 * n, 3 * n);
   if (F) F->setZero(n, 3);
   double E = 0;
-  Eigen::Matrix<double, 15, Eigen::Dynamic> JB(15, 3 * n);
+  Eigen::Matrix<double, 15, M> JB(15, 3 * n);
   for (std::size_t k = 0; k < ref.points.size(); ++k) {
     const RefPoint& r = ref.points[k];
-    const PatchTable& b = ref.basis[k];
+    const PatchBasisN<N> b = patch_basis<N>((*ref.basis)[k]);
     const Eigen::Matrix<double, 15, 1> q0 = patch_q(b, X);
     Eigen::Matrix<Dual15, 15, 1> q;
     for (int i = 0; i < 15; ++i) q(i) = Dual15(q0(i), 15, i);
@@ -116,11 +131,12 @@ void patch_tangent(const PatchNodes& X, const PatchRef& ref, const Law& law, Eig
         const double w = b(1 + rr, I);
         if (w == 0) continue;
         for (int c = 0; c < 3; ++c) {
-          K.row(3 * I + c) += w * JB.row(3 * rr + c);
+          Kl.row(3 * I + c) += w * JB.row(3 * rr + c);
           if (F) (*F)(I, c) += w * phi(3 * rr + c);
         }
       }
   }
+  K = Kl;
   if (energy) *energy = E;
 }
 

@@ -21,10 +21,27 @@ std::vector<std::vector<int>> patch_nodes(const meshes::LoopSurface& s) {
   return n;
 }
 
-std::vector<PatchTable> tables(const meshes::LoopSurface& s, int k, const meshes::TriangleRule& rule) {
+// Basis tables of patch k at the rule's points (regular patches share `regular`, precomputed).
+std::vector<PatchTable> tables(const meshes::LoopSurface& s, int k, const meshes::TriangleRule& rule,
+                               const std::vector<PatchTable>& regular) {
+  if (s.patch(k).valence == 6 && rule.points.size() == regular.size()) return regular;
   std::vector<PatchTable> t;
   for (const auto& q : rule.points) t.push_back(s.eval(k, q.xi1, q.xi2));
   return t;
+}
+
+std::vector<PatchTable> regular_tables(const meshes::TriangleRule& rule) {
+  std::vector<PatchTable> t;
+  for (const auto& q : rule.points) t.push_back(meshes::regular_patch_basis(q.xi1, q.xi2));
+  return t;
+}
+
+// Control points of patch e as an N x 3 matrix (N = 12: regular, fixed size).
+template <int N>
+PatchNodesN<N> gather_nodes(const Points& x, const std::vector<int>& n) {
+  PatchNodesN<N> X(n.size(), 3);
+  for (std::size_t a = 0; a < n.size(); ++a) X.row(a) = x.row(n[a]);
+  return X;
 }
 
 Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& a) {
@@ -36,10 +53,11 @@ Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& a) {
 }  // namespace
 
 SubdivisionShell::SubdivisionShell(const meshes::ControlMesh& control, const ShellOptions& options,
-                                   std::vector<int> triangles)
+                                   std::vector<int> triangles, int ev_levels)
     : control_(control),
       opt_(options),
       rule_(meshes::triangle_rule(options.quadrature_degree)),
+      ev_levels_(ev_levels),
       surface_(control, std::move(triangles)),
       assembly_(patch_nodes(surface_), control.num_vertices()) {
   if (!(opt_.thickness > 0)) throw Error("shell thickness must be positive, got " + std::to_string(opt_.thickness));
@@ -50,9 +68,16 @@ SubdivisionShell::SubdivisionShell(const meshes::ControlMesh& control, const She
       opt_.thickness_points == 1 ? std::vector<ThicknessPoint>{{0.0, opt_.thickness}}
                                  : simpson_rule(opt_.thickness, opt_.thickness_points);
   const int ne = num_elements();
+  regular_ = regular_tables(rule_);
   refs_.reserve(ne);
   for (int e = 0; e < ne; ++e) {
-    refs_.push_back(make_patch_ref(nodes(control_.x, e), tables(surface_, e, rule_), rule_, thick));
+    const std::vector<PatchTable>* basis = &regular_;
+    const meshes::TriangleRule rule = element_rule(e, rule_);
+    if (surface_.patch(e).valence != 6) {
+      irregular_.push_back(std::make_unique<std::vector<PatchTable>>(tables(surface_, e, rule, regular_)));
+      basis = irregular_.back().get();
+    }
+    refs_.push_back(make_patch_ref(nodes(control_.x, e), *basis, rule, thick));
     for (const RefPoint& r : refs_.back().points)
       if (!(r.w_j > 0) || !std::isfinite(r.w_j))
         throw Error(control_.source, 0,
@@ -61,6 +86,10 @@ SubdivisionShell::SubdivisionShell(const meshes::ControlMesh& control, const She
   }
   fe_.resize(ne);
   ee_.resize(ne);
+}
+
+meshes::TriangleRule SubdivisionShell::element_rule(int e, const meshes::TriangleRule& base) const {
+  return surface_.patch(e).valence == 6 ? base : meshes::irregular_patch_rule(base, ev_levels_);
 }
 
 PatchNodes SubdivisionShell::nodes(const Points& x, int e) const {
@@ -74,7 +103,11 @@ double SubdivisionShell::energy(const Points& x) const {
   const int ne = num_elements();
   with_law(opt_.material, [&](const auto& law) {
 #pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
-    for (int e = 0; e < ne; ++e) ee_[e] = patch_energy(nodes(x, e), refs_[e], law);
+    for (int e = 0; e < ne; ++e) {
+      const auto& n = element_nodes(e);
+      ee_[e] = n.size() == 12 ? patch_energy<12>(gather_nodes<12>(x, n), refs_[e], law)
+                              : patch_energy(nodes(x, e), refs_[e], law);
+    }
     return 0;
   });
   return std::accumulate(ee_.begin(), ee_.end(), 0.0);
@@ -84,7 +117,16 @@ double SubdivisionShell::internal_force(const Points& x, Points& f) const {
   const int ne = num_elements();
   with_law(opt_.material, [&](const auto& law) {
 #pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
-    for (int e = 0; e < ne; ++e) ee_[e] = patch_force(nodes(x, e), refs_[e], law, fe_[e]);
+    for (int e = 0; e < ne; ++e) {
+      const auto& n = element_nodes(e);
+      if (n.size() == 12) {
+        PatchNodesN<12> F;
+        ee_[e] = patch_force<12>(gather_nodes<12>(x, n), refs_[e], law, F);
+        fe_[e] = F;
+      } else {
+        ee_[e] = patch_force(nodes(x, e), refs_[e], law, fe_[e]);
+      }
+    }
     return 0;
   });
   assembly_.gather(fe_, f);
@@ -96,7 +138,16 @@ const SparseMatrix& SubdivisionShell::tangent(const Points& x, Points* f, double
   Ke_.resize(ne);
   with_law(opt_.material, [&](const auto& law) {
 #pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
-    for (int e = 0; e < ne; ++e) patch_tangent(nodes(x, e), refs_[e], law, Ke_[e], &fe_[e], &ee_[e]);
+    for (int e = 0; e < ne; ++e) {
+      const auto& n = element_nodes(e);
+      if (n.size() == 12) {
+        PatchNodesN<12> F;
+        patch_tangent<12>(gather_nodes<12>(x, n), refs_[e], law, Ke_[e], &F, &ee_[e]);
+        fe_[e] = F;
+      } else {
+        patch_tangent(nodes(x, e), refs_[e], law, Ke_[e], &fe_[e], &ee_[e]);
+      }
+    }
     return 0;
   });
   assembly_.assemble(Ke_, K_);
@@ -114,7 +165,7 @@ std::vector<Resultants<double>> SubdivisionShell::element_resultants(const Point
   const PatchNodes X = nodes(x, e);
   with_law(opt_.material, [&](const auto& law) {
     for (std::size_t k = 0; k < refs_[e].points.size(); ++k) {
-      const MidSurface<double> s = mid_surface_from_q<double>(patch_q(refs_[e].basis[k], X));
+      const MidSurface<double> s = mid_surface_from_q<double>(patch_q((*refs_[e].basis)[k], X));
       out.push_back(point_resultants(s, refs_[e].points[k], law, closure_eta(s, refs_[e].points[k])));
     }
     return 0;
@@ -127,17 +178,24 @@ Eigen::VectorXd SubdivisionShell::basis_integrals() const {
   for (int e = 0; e < num_elements(); ++e)
     for (std::size_t k = 0; k < refs_[e].points.size(); ++k)
       for (std::size_t a = 0; a < element_nodes(e).size(); ++a)
-        I(element_nodes(e)[a]) += refs_[e].points[k].w_j * refs_[e].basis[k](0, a);
+        I(element_nodes(e)[a]) += refs_[e].points[k].w_j * (*refs_[e].basis)[k](0, a);
   return I;
 }
 
 // ---- enclosed volume ----
 
 SubdivisionVolume::SubdivisionVolume(const SubdivisionShell& shell, int degree)
-    : shell_(shell), rule_(meshes::triangle_rule(degree)), assembly_(patch_nodes(shell.surface()), shell.num_nodes()) {
+    : shell_(shell),
+      rule_(meshes::triangle_rule(degree)),
+      irregular_rule_(meshes::irregular_patch_rule(rule_, shell.ev_levels())),
+      assembly_(shell.assembly()) {
   const int ne = shell.num_elements();
+  const std::vector<PatchTable> regular = regular_tables(rule_);
   basis_.reserve(ne);
-  for (int e = 0; e < ne; ++e) basis_.push_back(tables(shell.surface(), e, rule_));
+  for (int e = 0; e < ne; ++e) {
+    rules_.push_back(shell.surface().patch(e).valence == 6 ? &rule_ : &irregular_rule_);
+    basis_.push_back(tables(shell.surface(), e, *rules_.back(), regular));
+  }
   ge_.resize(ne);
   ve_.resize(ne);
 }
@@ -169,14 +227,14 @@ double element_volume(const PatchNodes& X, const std::vector<PatchTable>& basis,
 double SubdivisionVolume::volume(const Points& x) const {
   const int ne = shell_.num_elements();
 #pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
-  for (int e = 0; e < ne; ++e) ve_[e] = element_volume(shell_.nodes(x, e), basis_[e], rule_, nullptr);
+  for (int e = 0; e < ne; ++e) ve_[e] = element_volume(shell_.nodes(x, e), basis_[e], *rules_[e], nullptr);
   return std::accumulate(ve_.begin(), ve_.end(), 0.0);
 }
 
 double SubdivisionVolume::gradient(const Points& x, Points& g) const {
   const int ne = shell_.num_elements();
 #pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
-  for (int e = 0; e < ne; ++e) ve_[e] = element_volume(shell_.nodes(x, e), basis_[e], rule_, &ge_[e]);
+  for (int e = 0; e < ne; ++e) ve_[e] = element_volume(shell_.nodes(x, e), basis_[e], *rules_[e], &ge_[e]);
   assembly_.gather(ge_, g);
   return std::accumulate(ve_.begin(), ve_.end(), 0.0);
 }
@@ -190,12 +248,13 @@ const SparseMatrix& SubdivisionVolume::hessian(const Points& x) const {
     const Eigen::Index n = X.rows();
     Eigen::MatrixXd& H = He_[e];
     H.setZero(3 * n, 3 * n);
-    for (std::size_t k = 0; k < rule_.points.size(); ++k) {
+    const meshes::TriangleRule& rule = *rules_[e];
+    for (std::size_t k = 0; k < rule.points.size(); ++k) {
       const PatchTable& b = basis_[e][k];
       const Eigen::Matrix<double, 3, 3> D = b.topRows<3>() * X;
       const Eigen::Matrix3d Cx = cross_matrix(D.row(0).transpose()), C1 = cross_matrix(D.row(1).transpose()),
                             C2 = cross_matrix(D.row(2).transpose());
-      const double w = rule_.points[k].w / 3.0;
+      const double w = rule.points[k].w / 3.0;
       for (Eigen::Index I = 0; I < n; ++I)
         for (Eigen::Index J = 0; J < n; ++J) {
           const double N = b(0, I), N1 = b(1, I), N2 = b(2, I), M = b(0, J), M1 = b(1, J), M2 = b(2, J);

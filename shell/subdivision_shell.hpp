@@ -20,17 +20,25 @@ namespace capsflow::shell {
 
 class SubdivisionShell : public ShellBody {
 public:
+  // ev_levels: levels of the composite rule on patches with an extraordinary vertex
+  // (meshes::irregular_patch_rule; chosen by measurement, docs/shell.md).
   SubdivisionShell(const meshes::ControlMesh& control, const ShellOptions& options,
-                   std::vector<int> triangles = {});
+                   std::vector<int> triangles = {}, int ev_levels = 4);
+  SubdivisionShell(const SubdivisionShell&) = delete;  // refs_ point into the object
+  SubdivisionShell& operator=(const SubdivisionShell&) = delete;
 
   int num_nodes() const override { return control_.num_vertices(); }
   int num_elements() const { return surface_.num_patches(); }
-  int points_per_element() const { return static_cast<int>(rule_.points.size()); }
+  int points_per_element() const { return static_cast<int>(rule_.points.size()); }  // regular patches
+  int ev_levels() const { return ev_levels_; }
+  // The quadrature rule of element e (the base rule, or the composite one at an extraordinary vertex).
+  meshes::TriangleRule element_rule(int e, const meshes::TriangleRule& base) const;
   const ShellOptions& options() const { return opt_; }
   const meshes::ControlMesh& control() const { return control_; }
   const meshes::LoopSurface& surface() const { return surface_; }
   const PatchRef& element_ref(int e) const { return refs_[e]; }
   const std::vector<int>& element_nodes(int e) const { return surface_.patch(e).nodes; }
+  const PatchAssembly& assembly() const { return assembly_; }
 
   double energy(const Points& x) const override;
   double internal_force(const Points& x, Points& f) const override;
@@ -49,7 +57,10 @@ private:
   meshes::ControlMesh control_;
   ShellOptions opt_;
   meshes::TriangleRule rule_;
+  int ev_levels_;
   meshes::LoopSurface surface_;
+  std::vector<PatchTable> regular_;                    // basis of every regular patch at the rule's points
+  std::vector<std::unique_ptr<std::vector<PatchTable>>> irregular_;  // the others' (stable addresses)
   std::vector<PatchRef> refs_;
   PatchAssembly assembly_;
 
@@ -71,9 +82,10 @@ public:
 
 private:
   const SubdivisionShell& shell_;
-  meshes::TriangleRule rule_;
-  std::vector<std::vector<PatchTable>> basis_;  // per element, per point
-  PatchAssembly assembly_;
+  meshes::TriangleRule rule_, irregular_rule_;    // base rule; composite at extraordinary vertices
+  std::vector<const meshes::TriangleRule*> rules_;  // per element
+  std::vector<std::vector<PatchTable>> basis_;      // per element, per point
+  const PatchAssembly& assembly_;               // the shell's (same pattern as its tangent)
   mutable std::vector<PatchNodes> ge_;
   mutable std::vector<double> ve_;
   mutable std::vector<Eigen::MatrixXd> He_;

@@ -136,7 +136,7 @@ TEST_CASE("subdivision shell: rigid motions, zero total force and torque, exactl
   }
   CHECK(F.norm() < 1e-12 * f.cwiseAbs().maxCoeff() * x.rows());
   CHECK(M.norm() < 1e-12 * f.cwiseAbs().maxCoeff() * x.rows());
-  CHECK(model.energy(c.x) < 1e-20 * E);
+  CHECK(std::abs(model.energy(c.x)) < 1e-12 * E);  // round-off of W at the identity
   // zero-energy modes of the undeformed closed surface: the 6 rigid motions and nothing else
   const Eigen::MatrixXd K(model.tangent(c.x));
   const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(K).eigenvalues();
