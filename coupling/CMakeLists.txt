@@ -47,6 +47,7 @@ set(COUPLING_UNIT_TESTS
   tests/test_gmres.cpp
   tests/test_scene.cpp
   tests/test_volume_correction.cpp
+  tests/test_subdivision_structure.cpp
 )
 capsflow_add_tests(coupling_unit LABEL unit SOURCES ${COUPLING_UNIT_TESTS} DEPS capsflow::coupling)
 

@@ -26,7 +26,7 @@ struct Scene {
   int layers = 3;                   // Simpson points through the thickness (1 = membrane)
   std::string force = "nodal";      // nodal | paper (eq. 66)
   std::string element = "p2";       // p2 (6-node triangles) | subdivision (Loop patches, docs/shell.md)
-  std::string markers = "control";  // subdivision: IB markers at the control points | limit points
+  std::string markers = "limit";    // subdivision: IB markers at the limit points | control points (docs/shell.md)
   double bending_modulus = 0;       // K_b / (E h a^2) > 0 sets thickness = 3 sqrt(K_b) (0: use thickness)
   // [flow]
   double lambda = 1.0;              // viscosity ratio (3)

@@ -1,12 +1,14 @@
 #pragma once
 // The Loop subdivision shell as an immersed Structure (shell.element = "subdivision"). Forces are
 // the nodal forces -dE/dX at the markers, which are either
-//  * the control points (shell.markers = "control", default): F = -dE/dc, stiffness = the
-//    shell's tangent; the markers lie off the limit surface by O(h^2);
-//  * the limit points of the control vertices (shell.markers = "limit"): X = L c with the
+//  * the limit points of the control vertices (shell.markers = "limit", default): X = L c with the
 //    limit-position matrix L (sparse, invertible), c = L^-1 X, F = -L^-T dE/dc (the same power
 //    F . dX = -dE); the stiffness handed out for preconditioning is the control-point tangent
-//    (the exact L^-T K L^-1 is dense).
+//    (the exact L^-T K L^-1 is dense);
+//  * the control points (shell.markers = "control"): F = -dE/dc, stiffness = the shell's
+//    tangent; the markers lie off the limit surface by O(h^2) (outside a convex capsule).
+// Measured (docs/shell.md): limit markers reproduce the 6-node element's D at G = 0.1 to 4e-5,
+// control markers give a 9e-4 larger D (a hydrodynamically larger capsule).
 // The surface seen by the indicator function and the diagnostics is the limit surface sampled as
 // a 6-node mesh (meshes::sample_limit_surface), positions from surface_positions().
 #include <memory>

@@ -247,3 +247,20 @@ TEST_CASE("Loop surface: C1 across patch edges, limit points at the corners, int
   const MeshReport rep = check_mesh(ls.mesh);
   CHECK(!rep.orientation_fixed);
 }
+
+TEST_CASE("composite rule at an extraordinary vertex: weights and polynomial exactness") {
+  const TriangleRule base = triangle_rule(2);
+  for (int levels : {0, 1, 4}) {
+    const TriangleRule r = irregular_patch_rule(base, levels);
+    CHECK(r.points.size() == base.points.size() * (3 * levels + 1));
+    double w = 0, m11 = 0, m20 = 0;
+    for (const auto& q : r.points) {
+      w += q.w;
+      m11 += q.w * q.xi1 * q.xi2;
+      m20 += q.w * q.xi1 * q.xi1;
+    }
+    CHECK(w == doctest::Approx(0.5).epsilon(1e-14));
+    CHECK(m11 == doctest::Approx(1.0 / 24).epsilon(1e-13));  // int x y over the triangle
+    CHECK(m20 == doctest::Approx(1.0 / 12).epsilon(1e-13));  // int x^2
+  }
+}

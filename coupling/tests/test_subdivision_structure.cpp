@@ -1,0 +1,79 @@
+// The subdivision shell in capsule runs: scene keys (shell.element, shell.markers,
+// shell.bending_modulus), the structure's forces (F . dX = -dE for both marker choices), surface
+// positions, and the 6-node path of make_capsule_body unchanged.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "common/error.hpp"
+#include "coupling/capsule_body.hpp"
+#include "coupling/scene.hpp"
+#include "coupling/subdivision_structure.hpp"
+#include "meshes/shapes.hpp"
+
+using namespace capsflow;
+using namespace capsflow::coupling;
+
+TEST_CASE("scene keys of the subdivision element and the bending modulus") {
+  const Scene d = parse_scene("", "empty.toml");
+  CHECK(d.element == "p2");
+  CHECK(d.markers == "limit");
+  CHECK(scene_thickness(d) == d.thickness);
+  const Scene s = parse_scene("[shell]\nelement = \"subdivision\"\nmarkers = \"control\"\nbending_modulus = 0.01\n", "a.toml");
+  CHECK(s.element == "subdivision");
+  CHECK(s.markers == "control");
+  CHECK(scene_thickness(s) == doctest::Approx(0.3));  // K_b = h^2 / 9 in units of E h a^2
+  const Scene r = parse_scene(scene_to_toml(s), "round.toml");
+  CHECK(r.element == s.element);
+  CHECK(r.markers == s.markers);
+  CHECK(r.bending_modulus == s.bending_modulus);
+  CHECK_THROWS_WITH_AS(parse_scene("[shell]\nelement = \"p3\"\n", "bad.toml"), doctest::Contains("shell.element"), Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[shell]\nmarkers = \"nodes\"\n", "bad.toml"), doctest::Contains("shell.markers"), Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[shell]\nbending_modulus = 0.05\n", "bad.toml"),
+                       doctest::Contains("shell.bending_modulus"), Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[shell]\nelement = \"subdivision\"\n[time]\nvolume_correction = true\n", "bad.toml"),
+                       doctest::Contains("time.volume_correction"), Error);
+}
+
+TEST_CASE("subdivision structure: forces are -dE/dX at the markers, for both marker choices") {
+  meshes::ShapeSpec spec;
+  spec.refine = 1;
+  const meshes::SurfaceMesh mesh = meshes::make_shape(spec);
+  Scene scene = parse_scene("[shell]\nelement = \"subdivision\"\nG = 0.1\n", "s.toml");
+  for (const std::string markers : {"limit", "control"}) {
+    scene.markers = markers;
+    CapsuleBody b = make_capsule_body(scene, mesh, scene_shell_options(scene));
+    auto& sub = dynamic_cast<SubdivisionStructure&>(*b.structure);
+    CHECK(b.markers0.rows() == mesh.num_nodes());
+    CHECK(b.surface.num_elements() == 4 * mesh.num_elements());
+    // the limit surface passes through the mesh's nodes
+    Points P;
+    sub.surface_positions(b.markers0, P);
+    CHECK((P.topRows(mesh.num_nodes()) - mesh.x).cwiseAbs().maxCoeff() < 1e-12);
+    if (markers == "limit") CHECK((b.markers0 - mesh.x).cwiseAbs().maxCoeff() < 1e-12);
+    std::mt19937 gen(4);
+    std::uniform_real_distribution<double> U(-1, 1);
+    Points X = b.markers0, dX(X.rows(), 3);
+    for (int i = 0; i < X.size(); ++i) X.data()[i] *= 1.0 + 0.05 * U(gen);
+    for (int i = 0; i < dX.size(); ++i) dX.data()[i] = U(gen);
+    Points F;
+    sub.force(X, F);
+    const double h = 1e-6;
+    auto E = [&](const Points& Y) { return sub.model().energy(sub.control_points(Y)); };
+    const double dE = (E(X + h * dX) - E(X - h * dX)) / (2 * h);
+    const double power = (F.array() * dX.array()).sum();
+    CHECK(-power == doctest::Approx(dE).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("make_capsule_body with the 6-node element keeps the mesh as markers and surface") {
+  meshes::ShapeSpec spec;
+  spec.refine = 1;
+  const meshes::SurfaceMesh mesh = meshes::make_shape(spec);
+  const Scene scene = parse_scene("", "p2.toml");
+  CapsuleBody b = make_capsule_body(scene, mesh, scene_shell_options(scene));
+  CHECK(b.markers0 == mesh.x);
+  CHECK(b.surface.x == mesh.x);
+  CHECK(b.structure->num_markers() == mesh.num_nodes());
+}
