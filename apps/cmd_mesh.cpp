@@ -12,6 +12,7 @@
 //   $ capsflow mesh --shape biconcave --refine 4 --theta0 0.785 --out out/rbc.vtu
 //   $ capsflow mesh --shape spheroid --ratio 0.5 --size 0.1      # gmsh, shipped spheroid.geo
 //   $ capsflow mesh --msh capsule.msh --out capsule.vtu
+//   $ capsflow mesh --shape biconcave --limit-surface out/rbc_loop.vtu   # the Loop limit surface (subdivision element)
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -23,6 +24,8 @@
 #include "common/error.hpp"
 #include "common/timer.hpp"
 #include "meshes/checks.hpp"
+#include "meshes/control_mesh.hpp"
+#include "meshes/loop_patch.hpp"
 #include "meshes/geometry.hpp"
 #include "meshes/shapes.hpp"
 #include "meshes/sphere.hpp"
@@ -37,7 +40,7 @@ namespace {
 using namespace capsflow::meshes;
 
 struct MeshArgs {
-  std::string shape = "sphere", base = "icosa", geo, msh, out;
+  std::string shape = "sphere", base = "icosa", geo, msh, out, limit_out;
   double ratio = 0.5, theta0 = 0, size = 0;
   int refine = 3;
   bool json = false, ascii = false, verbose = false;
@@ -100,6 +103,13 @@ void run(const MeshArgs& a, CLI::App& sub) {
     for (int i = 0; i < m.num_nodes(); ++i) vertex(i, 0) = t.is_vertex[i];
     d.add_point("is_vertex", vertex);
     write_vtu(a.out, m, d, a.ascii ? VtkEncoding::Ascii : VtkEncoding::Binary);
+  }
+  if (!a.limit_out.empty()) {  // the Loop limit surface through the mesh's nodes (shell.element = "subdivision")
+    ControlMesh c = control_mesh_from(m, true);
+    c.x = interpolating_control_points(c, m.x);
+    const LimitSampling ls = sample_limit_surface(LoopSurface(c));
+    write_vtu(a.limit_out, ls.mesh, {}, a.ascii ? VtkEncoding::Ascii : VtkEncoding::Binary);
+    std::cerr << "\n  wrote the Loop limit surface (" << c.num_triangles() << " control triangles) to " << a.limit_out << "\n";
   }
   const double r_eq = std::cbrt(3 * p.volume / (4 * M_PI));
   nlohmann::json j = {{"source", m.source},
@@ -194,6 +204,8 @@ const RegisterCommand reg(
       auto* size =
           sub.add_option("--size", a->size, "gmsh target element size h (the script's Parameters/h)");
       sub.add_option("--out", a->out, "write the mesh as VTK XML (.vtu, quadratic triangles)");
+      sub.add_option("--limit-surface", a->limit_out,
+                     "write the Loop subdivision limit surface through the mesh's nodes (.vtu)");
       sub.add_flag("--ascii", a->ascii, "ASCII instead of base64 binary VTK data");
       sub.add_flag("--json", a->json, "print the report as one JSON object on stdout");
       sub.add_flag("-v,--verbose", a->verbose, "let gmsh print its progress");
