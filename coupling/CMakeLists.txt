@@ -5,6 +5,8 @@ set(COUPLING_SOURCES
   indicator.cpp
   diagnostics.cpp
   shell_structure.cpp
+  subdivision_structure.cpp
+  capsule_body.cpp
   stokes_flow.cpp
   unsteady_flow.cpp
   ib_system.cpp
@@ -25,6 +27,8 @@ set(COUPLING_HEADERS
   diagnostics.hpp
   interface.hpp
   shell_structure.hpp
+  subdivision_structure.hpp
+  capsule_body.hpp
   stokes_flow.hpp
   unsteady_flow.hpp
   ib_system.hpp
@@ -52,6 +56,7 @@ set(COUPLING_UNIT_TESTS
   tests/test_scene.cpp
   tests/test_volume_correction.cpp
   tests/test_run_checks.cpp
+  tests/test_subdivision_structure.cpp
 )
 capsflow_add_tests(coupling_unit LABEL unit SOURCES ${COUPLING_UNIT_TESTS} DEPS capsflow::coupling)
 

@@ -17,6 +17,7 @@
 #include "common/error.hpp"
 #include "common/timer.hpp"
 #include "common/validate.hpp"
+#include "coupling/capsule_body.hpp"
 #include "coupling/checkpoint.hpp"
 #include "coupling/dense_output.hpp"
 #include "coupling/diagnostics.hpp"
@@ -41,40 +42,6 @@ namespace fs = std::filesystem;
 namespace {
 
 std::atomic<bool> g_stop{false};
-
-meshes::SurfaceMesh build_mesh(const Scene& s) {
-  meshes::SurfaceMesh m;
-  if (!s.mesh_file.empty()) {
-    m = meshes::read_msh(s.mesh_file);
-    meshes::check_mesh(m);
-    if (s.theta0 != 0) meshes::rotate_about_y(m, s.theta0);
-  } else {
-    meshes::ShapeSpec spec;
-    spec.shape = meshes::parse_shape(s.shape);
-    spec.ratio = s.ratio;
-    spec.base = meshes::parse_sphere_base(s.base);
-    spec.refine = s.refine;
-    spec.theta0 = s.theta0;
-    m = meshes::make_shape(spec);
-  }
-  const Eigen::RowVector3d centre(0.5 * s.box, 0.5 * s.box, 0.0);  // box centre; walls at z = +-box/2
-  m.x.rowwise() += centre;
-  return m;
-}
-
-shell::ShellOptions shell_options(const Scene& s) {
-  shell::ShellOptions o;
-  o.thickness = s.thickness;
-  o.thickness_points = s.layers;
-  const double E = 1.0 / (s.G * s.thickness);  // G = mu gammadot a / (E h), eq. (72)
-  if (s.law == "neo-hookean") o.material = shell::MooneyRivlin::neo_hookean(E);
-  else if (s.law == "skalak") o.material = shell::Skalak{E, s.c11};
-  else {
-    const double c1 = E / (6.0 * (1.0 + s.c2_ratio));  // same small-strain modulus E = 6 (c1 + c2)
-    o.material = shell::MooneyRivlin{c1, s.c2_ratio * c1};
-  }
-  return o;
-}
 
 std::string fmt_time(double s) {
   std::ostringstream o;
@@ -185,20 +152,29 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   prepare_run_dir(dir);
   const std::string ckpt_path = (dir / "checkpoint.bin").string();
 
-  const meshes::SurfaceMesh mesh = build_mesh(scene);
-  check_memory(scene, mesh.num_nodes());
+  const meshes::SurfaceMesh scene_mesh = scene_capsule_mesh(scene);
+  check_memory(scene, scene_mesh.num_nodes());
   const fluid::Grid grid(scene.n, scene.n, scene.n, scene.box, scene.box, scene.box);
   const Kernel kernel = parse_kernel(scene.kernel.c_str());
-  check_wall_clearance(grid, mesh.x, "capsule node", kernel);
-  const uint64_t fingerprint = run_fingerprint(scene, mesh);
+  check_wall_clearance(grid, scene_mesh.x, "capsule node", kernel);
+  const uint64_t fingerprint = run_fingerprint(scene, scene_mesh);
   Checkpoint st;
   Scene then = scene;  // the checkpoint's scene
   if (opt.resume) {  // read and verify before building anything large
     st = read_checkpoint(ckpt_path);
     then = verify_resume(scene, st, fingerprint, opt.force, ckpt_path);
   }
-  ShellStructure body(mesh, shell_options(scene),
-                      scene.force == "paper" ? shell::IBForceMethod::Paper : shell::IBForceMethod::Nodal);
+  CapsuleBody capsule = make_capsule_body(scene, scene_mesh, scene_shell_options(scene));  // shell.element
+  Structure& body = *capsule.structure;
+  const meshes::SurfaceMesh& mesh = capsule.surface;  // the 6-node mesh, or the sampled limit surface
+  const auto surface_x = [&](const Points& X) {
+    Points P;
+    body.surface_positions(X, P);
+    return P;
+  };
+  check_wall_clearance(grid, capsule.markers0, "capsule marker", kernel);
+  // principal tensions (6-node family; capsflow tensions covers both families from a checkpoint)
+  const auto* p2 = dynamic_cast<const ShellStructure*>(&body);
   std::unique_ptr<FlowSolver> flow_ptr;
   if (scene.scheme == "paper") flow_ptr = make_paper_flow(grid, scene.Re, 1.0);
   else if (scene.Re > 0) flow_ptr = make_unsteady_flow(grid, scene.Re, 1.0);
@@ -262,8 +238,8 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     if (then.output_every != scene.output_every)
       st.next_output = static_cast<long>(std::floor(st.t / scene.output_every + 1e-9)) + 1;
   } else {
-    st.x = mesh.x;
-    st.x_prev = mesh.x;
+    st.x = capsule.markers0;
+    st.x_prev = capsule.markers0;
     st.dt = st.dt_prev = scene.dt;
     dense.reset(0.0, st.x);
   }
@@ -280,7 +256,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   auto output = [&](double t, const Points& x, bool vtk) {
     CapsuleReport r;
     try {
-      r = diag.measure(x, true);
+      r = diag.measure(surface_x(x), true);
     } catch (const Error& e) {  // e.g. a degenerate shape: no equal-inertia ellipsoid
       broken = std::string("the diagnostics failed: ") + e.what();
       last_failed = "non_finite";
@@ -317,15 +293,17 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
       std::ostringstream name;
       name << "snapshots/capsule_" << std::setw(5) << std::setfill('0') << st.next_vtk << ".vtu";
       meshes::SurfaceMesh cur = mesh;
-      cur.x = x;
+      cur.x = surface_x(x);
       meshes::VtkData data;
-      data.add_point("force", F);
-      data.add_point("displacement", x - mesh.x);
-      const auto ten = shell::principal_tensions(body.model(), x);
-      Eigen::MatrixXd T1(static_cast<Eigen::Index>(ten.size()), 1), T2(T1.rows(), 1);
-      for (std::size_t e = 0; e < ten.size(); ++e) T1(Eigen::Index(e), 0) = ten[e].t1 / Gs, T2(Eigen::Index(e), 0) = ten[e].t2 / Gs;
-      data.add_cell("tension_max_over_Gs", T1);  // principal tensions in units of the surface shear modulus
-      data.add_cell("tension_min_over_Gs", T2);
+      if (F.rows() == cur.num_nodes()) data.add_point("force", F);  // (subdivision: forces live on the markers)
+      data.add_point("displacement", cur.x - mesh.x);
+      if (p2) {
+        const auto ten = shell::principal_tensions(p2->model(), x);
+        Eigen::MatrixXd T1(static_cast<Eigen::Index>(ten.size()), 1), T2(T1.rows(), 1);
+        for (std::size_t e = 0; e < ten.size(); ++e) T1(Eigen::Index(e), 0) = ten[e].t1 / Gs, T2(Eigen::Index(e), 0) = ten[e].t2 / Gs;
+        data.add_cell("tension_max_over_Gs", T1);  // principal tensions in units of the surface shear modulus
+        data.add_cell("tension_min_over_Gs", T2);
+      }
       meshes::write_vtu((dir / name.str()).string(), cur, data);
       pvd.add(t, name.str());
       pvd.write();
@@ -373,18 +351,20 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   auto summary = [&](const std::string& status, const RunFailure* failure) {
     CapsuleReport fin;
     try {
-      fin = diag.measure(st.x, true);
+      fin = diag.measure(surface_x(st.x), true);
     } catch (const Error&) {  // a broken final state: the summary still says what happened
       fin.D_xz = fin.volume_change = fin.area_change = NAN;
     }
     // compression of the membrane at the end: the smallest principal tension and the area below -0.05 Gs
     double tmin = 0, acomp = 0, atot = 0;
     try {
-      for (const auto& t : shell::principal_tensions(body.model(), st.x)) {
-        tmin = std::min(tmin, t.t2 / Gs);
-        atot += t.area;
-        if (t.t2 < -0.05 * Gs) acomp += t.area;
-      }
+      if (!p2) tmin = NAN;  // (subdivision: capsflow tensions RUN_DIR)
+      else
+        for (const auto& t : shell::principal_tensions(p2->model(), st.x)) {
+          tmin = std::min(tmin, t.t2 / Gs);
+          atot += t.area;
+          if (t.t2 < -0.05 * Gs) acomp += t.area;
+        }
     } catch (const Error&) {
       tmin = NAN;
     }
@@ -406,6 +386,8 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     s["grid"] = scene.n;
     s["nodes"] = mesh.num_nodes();
     s["elements"] = mesh.num_elements();
+    s["element"] = scene.element;
+    s["markers"] = body.num_markers();
     s["integrator"] = scene.integrator;
     s["dt"] = scene.dt;
     s["t_end"] = scene.t_end;

@@ -28,14 +28,16 @@ void IBSystem::set_viscosity_ratio(double lambda) {
 // whole box's Psi, tested), and mu is updated there and on the previous planes only.
 void IBSystem::update_viscosity(const Points& X) {
   if (lambda_ == 1.0) return;
+  Points Xs;
+  body_.surface_positions(X, Xs);
   const fluid::Grid& g = flow_.grid();
   const double reach = kernel_reach(kernel_);
-  const int k0 = std::max(0, int(std::floor((X.col(2).minCoeff() - g.z0()) / g.hz - reach)) - 6);
-  const int k1 = std::min(g.nz, int(std::ceil((X.col(2).maxCoeff() - g.z0()) / g.hz + reach)) + 6);
+  const int k0 = std::max(0, int(std::floor((Xs.col(2).minCoeff() - g.z0()) / g.hz - reach)) - 6);
+  const int k1 = std::min(g.nz, int(std::ceil((Xs.col(2).maxCoeff() - g.z0()) / g.hz + reach)) + 6);
   const std::size_t pl = g.plane();
   if (cutoff_ > 0 && k1 - k0 <= (3 * g.nz) / 5) {
     if (!pwin_) pwin_ = std::make_unique<fluid::PoissonWindow>(g);
-    indicator_gradient(g, body_.surface(), X, G_, 4, kernel_);
+    indicator_gradient(g, body_.surface(), Xs, G_, 4, kernel_);
     if (pwin_->k0() > k0 || pwin_->k1() < k1) pwin_->set_window(std::max(0, k0 - 2), std::min(g.nz, k1 + 2));
     if (psi_.size() != g.cells()) psi_.assign(g.cells(), 0.0);
     const int a = std::min(psi_k0_, pwin_->k0()), b = std::max(psi_k1_, pwin_->k1());
@@ -54,7 +56,7 @@ void IBSystem::update_viscosity(const Points& X) {
     flow_.set_viscosity(&mu_);
     return;
   }
-  indicator_function(g, *poisson_, body_.surface(), X, psi_, &G_, 4, cutoff_, kernel_);
+  indicator_function(g, *poisson_, body_.surface(), Xs, psi_, &G_, 4, cutoff_, kernel_);
   psi_volume_ = indicator_volume(g, psi_);
   for (std::size_t i = 0; i < psi_.size(); ++i) mu_[i] = 1.0 + (lambda_ - 1.0) * psi_[i];  // eq. (3)
   psi_k0_ = 0;

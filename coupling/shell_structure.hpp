@@ -18,7 +18,7 @@ public:
   const Eigen::SparseMatrix<double>* stiffness(const Points& X) override;
   const meshes::SurfaceMesh& surface() const override { return model_.reference(); }
   const shell::ShellModel& model() const { return model_; }
-  double last_energy() const { return energy_; }
+  double last_energy() const override { return energy_; }
   long force_evaluations() const { return evaluations_; }
 
 private:
