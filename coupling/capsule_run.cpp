@@ -200,7 +200,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   std::vector<std::string> rows;  // timeseries lines (rewritten atomically at each output)
   const std::string header =
       "t,D_xz,theta,alpha,delta,volume_change,area_change,centroid_drift,newton,krylov,fluid_solves,dt,wall_seconds,"
-      "volume_corrected,residual,error_estimate";
+      "volume_corrected,residual,error_estimate,min_angle_deg,max_aspect_ratio";
   meshes::PvdCollection pvd((dir / "capsule.pvd").string(), opt.resume);
   if (opt.resume) {
     st = read_checkpoint(ckpt_path, &flow);
@@ -222,13 +222,14 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   double last_residual = 0, last_error = -1;
 
   auto output = [&](bool vtk) {
-    const CapsuleReport r = diag.measure(st.x, false);
+    const CapsuleReport r = diag.measure(st.x, true);  // with the mesh quality (a run's validity over time)
     const PhaseTracker::Angles a = phase.update(r.alpha, r.theta, r.D_xz > 1e-9);
     std::ostringstream o;
     o << std::setprecision(10) << st.t << ',' << r.D_xz << ',' << a.theta << ',' << a.alpha << ',' << a.delta << ','
       << r.volume_change << ',' << r.area_change << ',' << r.centroid_drift.norm() << ',' << step_newton << ','
       << step_krylov << ',' << step_solves << ',' << st.dt << ',' << wall0 + wall.seconds() << ','
-      << st.volume_corrected << ',' << last_residual << ',' << last_error;
+      << st.volume_corrected << ',' << last_residual << ',' << last_error << ',' << r.quality.min_angle_deg << ','
+      << r.quality.max_aspect_ratio;
     rows.push_back(o.str());
     write_atomic((dir / "timeseries.csv").string(), [&](std::ostream& os) {
       os << header << '\n';

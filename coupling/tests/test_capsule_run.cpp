@@ -86,8 +86,17 @@ TEST_CASE("a resumed run continues bit for bit") {
   // the time series has one row per output time, none duplicated by the restart
   std::ifstream in(b + "/timeseries.csv");
   int lines = 0;
-  for (std::string l; std::getline(in, l);) ++lines;
+  std::string header, last;
+  for (std::string l; std::getline(in, l);) (lines++ ? last : header) = l;
   CHECK(lines == 1 + 4);  // header + t = 0, 0.1, 0.2, 0.3
+  // the mesh quality is recorded at every output: the last two columns, near the icosahedron's at t = 0.3
+  CHECK(header.substr(header.size() - 31) == ",min_angle_deg,max_aspect_ratio");
+  const std::size_t c = last.rfind(',');
+  const double min_angle = std::stod(last.substr(last.rfind(',', c - 1) + 1)), aspect = std::stod(last.substr(c + 1));
+  CHECK(min_angle > 30);
+  CHECK(min_angle < 60);
+  CHECK(aspect >= 1);
+  CHECK(aspect < 2);
 }
 
 TEST_CASE("bad runs stop with clear messages") {
