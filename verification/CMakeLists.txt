@@ -16,3 +16,12 @@ capsflow_add_tests(verification_inflation LABEL verification TIMEOUT 600
 capsflow_add_tests(verification_bending LABEL verification TIMEOUT 300
   SOURCES bending/test_bending.cpp
   DEPS capsflow::verification)
+
+# The paper's figures at CI size (verification/paper/run_all.sh --quick: 32^3, 642 nodes, short
+# runs, one regime check per figure). Each ctest run starts from an empty result folder.
+if(CAPSFLOW_BUILD_TESTS AND CAPSFLOW_BUILD_APPS)
+  add_test(NAME verification_paper_quick
+           COMMAND ${CMAKE_COMMAND} -E env CF=$<TARGET_FILE:capsflow> PAPER_OUT=${CMAKE_CURRENT_BINARY_DIR}/paper-quick
+                   bash -c "rm -rf \"$PAPER_OUT\" && bash ${CMAKE_CURRENT_SOURCE_DIR}/paper/run_all.sh --quick")
+  set_tests_properties(verification_paper_quick PROPERTIES LABELS verification TIMEOUT 900 RUN_SERIAL TRUE)
+endif()

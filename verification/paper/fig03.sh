@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Fig. 3: neo-Hookean sphere, lambda = 1, G = 0.1 at Re = 0.01, 0.1, 1, 10: D(t), theta(t).
+# Two paths: the paper's scheme (projection/ADI, AB2, implicit midpoint by JFNK, dt = 0.02) and
+# the fast path (exact per-mode unsteady solve, adaptive explicit midpoint); Re = 0 is the steady
+# Stokes limit. Compared with Ramanujan & Pozrikidis 1998 (G = 0.1, Stokes).
+#   bash verification/paper/fig03.sh          # 64^3, 2562 nodes, t = 12
+#   QUICK=1 bash verification/paper/fig03.sh  # 32^3, 642 nodes, t = 3
+source "$(dirname "$0")/common.sh"
+T=$(tq 3 12)
+run sph_G0.1_Re0 sphere_nh.toml "$T" --set shell.G=0.1
+for Re in $(tq "0.01 10" "0.01 0.1 1 10"); do
+  run sph_G0.1_Re${Re}_fast sphere_nh.toml "$T" --set shell.G=0.1 --set flow.Re=$Re
+done
+for Re in $(tq "0.01" "0.01 0.1 1 10"); do
+  run sph_G0.1_Re${Re}_paper sphere_nh.toml "$T" --set shell.G=0.1 --set flow.Re=$Re --set flow.scheme='"paper"' \
+    --set time.integrator='"jfnk"' --set time.adaptive=false --set time.dt=0.02
+done
+plot fig03

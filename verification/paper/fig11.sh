@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Fig. 11: the tumbling -> swinging transition of the b/a = 0.9 spheroid (theta0 = pi/4): the
+# critical G by bisection (transition_bisect.py; criterion: tumbling if theta crosses -pi/2, mod pi, after
+# gamma t = 20 up to T_END) at lambda = 1 (the paper brackets it by 0.0072 and 0.0074) and, in the
+# full study, lambda = 10. Run it once per grid for the grid dependence:
+#   bash verification/paper/fig11.sh                   # 64^3 / 2562 nodes, t = 100
+#   GRID=32 REFINE=2 bash verification/paper/fig11.sh  # the second grid
+#   QUICK=1 bash verification/paper/fig11.sh           # 32^3 / 642, lambda = 1, t = 60, tol 1e-3
+# The lambda = 10 bracket (L10_LO, L10_HI) defaults to the one found by the Fig. 10 scan.
+source "$(dirname "$0")/common.sh"
+T=$(tq 60 100)
+bis() {
+  local lam=$1 lo=$2 hi=$3 tol=$4 G
+  while G=$("$PY" "$PAPER/transition_bisect.py" "$lam" "$lo" "$hi" "$tol" "$T"); do
+    run s0.9_G${G}_L${lam} spheroid_0.9.toml "$T" --set shell.G="$G" --set flow.lambda="$lam" --set time.output_every=0.1
+  done
+}
+bis 1 0.005 0.01 "$(tq 1e-3 1e-4)"
+[ "$QUICK" = 1 ] || bis 10 "${L10_LO:-0.01}" "${L10_HI:-0.2}" "${L10_TOL:-2e-3}"
+plot fig11
+plot fig12
