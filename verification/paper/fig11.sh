@@ -6,7 +6,7 @@
 #   bash verification/paper/fig11.sh                   # 64^3 / 2562 nodes, t = 100
 #   GRID=32 REFINE=2 bash verification/paper/fig11.sh  # the second grid
 #   QUICK=1 bash verification/paper/fig11.sh           # 32^3 / 642, lambda = 1, t = 60, tol 1e-3
-# The lambda = 10 bracket (L10_LO, L10_HI) defaults to the one found by the Fig. 10 scan.
+# LAMBDAS (default "1 10") selects the viscosity ratios; the lambda = 10 bracket (L10_LO, L10_HI) defaults to the one found by the Fig. 10 scan.
 source "$(dirname "$0")/common.sh"
 T=$(tq 60 100)
 bis() {
@@ -15,7 +15,11 @@ bis() {
     run s0.9_G${G}_L${lam} spheroid_0.9.toml "$T" --set shell.G="$G" --set flow.lambda="$lam" --set time.output_every=0.1
   done
 }
-bis 1 0.005 0.01 "$(tq 1e-3 1e-4)"
-[ "$QUICK" = 1 ] || bis 10 "${L10_LO:-0.01}" "${L10_HI:-0.2}" "${L10_TOL:-2e-3}"
+for lam in $(tq 1 "${LAMBDAS:-1 10}"); do
+  case $lam in
+    1) bis 1 0.005 0.01 "$(tq 1e-3 1e-4)" ;;
+    10) bis 10 "${L10_LO:-0.01}" "${L10_HI:-0.2}" "${L10_TOL:-2e-3}" ;;
+  esac
+done
 plot fig11
 plot fig12

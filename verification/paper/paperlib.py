@@ -82,7 +82,7 @@ T_TRANSIENT = 20.0
 def classify(run, t_transient=T_TRANSIENT):
     f = flips(run.t, run.theta, t_transient)
     return {
-        "motion": "tumbling" if f else "swinging",
+        "motion": ("tumbling" if f else "swinging") if run.t_end > t_transient else "too short to classify",
         "flips_after_transient": len(f),
         "flip_times": [round(x, 2) for x in flips(run.t, run.theta, 0.0)],
         "window": [t_transient, run.t_end],

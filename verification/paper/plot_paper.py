@@ -39,6 +39,7 @@ class Figure:
         self.runs = []
         self.numbers = {}
         self.missing = []
+        self.extra = {}
 
     def get(self, name, tag=None):
         r = pl.load(name, tag)
@@ -79,7 +80,7 @@ class Figure:
         plt.close(fig_obj)
         if self.runs:
             self.validity_plot(out)
-        js = {"figure": self.fig, "tag": pl.TAG, "runs": self.numbers, "missing": self.missing}
+        js = {"figure": self.fig, "tag": pl.TAG, "runs": self.numbers, "missing": self.missing, **self.extra}
         tmp = os.path.join(out, self.fig + ".json.tmp")
         with open(tmp, "w") as f:
             json.dump(js, f, indent=1)
@@ -116,6 +117,9 @@ def print_table(js):
         if o:
             s += f"  [theta/pi {o['mean']:+.3f} ± {o['amplitude']:.3f}, period {o['period'] or float('nan'):.2f}]"
         print(s)
+    for k, b in js.get("bisections", {}).items():
+        print(f"  bisection {k}: bracket {b.get('bracket')}, Gc = {b.get('Gc')} ± {b.get('uncertainty')}, "
+              f"converged {b['converged']}, runs {b['runs']}" + (f", note: {b['note']}" if b.get("note") else ""))
     if js["missing"]:
         print("  missing:", " ".join(js["missing"]))
 
@@ -287,9 +291,11 @@ def fig11(F):
         y = i
         for G, m in b["runs"]:
             ax[2].plot(float(G), y, "v" if m == "tumbling" else "o", color="C3" if m == "tumbling" else "C0", ms=6)
-        ax[2].text(b["bracket"]["hi"], y + 0.15, f" λ = {b['lambda']}, {b['tag']}: Gc ∈ [{b['bracket']['lo']}, "
+        if "bracket" not in b:
+            continue
+        ax[2].text(float(b["bracket"]["hi"]), y + 0.15, f" λ = {b['lambda']}, {b['tag']}: Gc ∈ [{b['bracket']['lo']}, "
                    f"{b['bracket']['hi']}]" + ("" if b["converged"] else " (not converged)"), fontsize=7)
-        F.numbers[f"bisection_lambda{b['lambda']}_{b['tag']}"] = b
+        F.extra.setdefault("bisections", {})[f"lambda{b['lambda']}_{b['tag']}"] = b
     ax[2].set_xscale("log")
     ax[2].set_xlabel("G (▼ tumbling, ● swinging; criterion: θ crosses −π/2 after γ̇t = 20)")
     ax[2].set_yticks([])

@@ -3,10 +3,10 @@
 
 Each 6-node triangle is drawn as its four vertex/mid-edge sub-triangles, coloured by the smaller
 principal tension over Gs (cell field tension_min_over_Gs: blue = compression, the cause of the
-buckling wrinkles of Fig. 15) and shaded by a fixed light. The shear plane is x-z (flow along x,
+buckling wrinkles of Fig. 15) with --tension, plain otherwise, and shaded by a fixed light. The shear plane is x-z (flow along x,
 walls z = ±5a), the vorticity axis y.
 
-    render_shapes.py OUT.png [--cols N] [--title T] RUNDIR@TIME=LABEL ...   # chosen snapshots
+    render_shapes.py OUT.png [--cols N] [--title T] [--tension] [--view E,A] RUNDIR@TIME=LABEL ...   # chosen snapshots
     render_shapes.py OUT.png --sequence RUNDIR [--frames 8] [--title T]     # over one tumbling flip
 
 The snapshot used for TIME is the one of the run's capsule.pvd nearest to TIME.
@@ -62,7 +62,7 @@ def read(path):
     return x, conn, tmin
 
 
-def draw(ax, path, label, view):
+def draw(ax, path, label, view, field=True):
     x, conn, tmin = read(path)
     x = x - x.mean(axis=0)
     tris = np.array([[conn[e, a], conn[e, b], conn[e, c]] for e in range(len(conn)) for a, b, c in SUB])
@@ -73,7 +73,10 @@ def draw(ax, path, label, view):
     light = np.array([0.3, -0.8, 0.6])
     light /= np.linalg.norm(light)
     shade = 0.45 + 0.55 * np.abs(n @ light)
-    rgba = cm.coolwarm(colors.Normalize(TMIN, TMAX)(np.clip(val, TMIN, TMAX)))  # blue: compression
+    if field:
+        rgba = cm.coolwarm(colors.Normalize(TMIN, TMAX)(np.clip(val, TMIN, TMAX)))  # blue: compression
+    else:
+        rgba = np.tile([0.85, 0.72, 0.62, 1.0], (len(P), 1))
     rgba[:, :3] *= shade[:, None]
     ax.add_collection3d(Poly3DCollection(P, facecolors=rgba, edgecolors="none"))
     L = 1.6
@@ -90,14 +93,16 @@ def draw(ax, path, label, view):
     return float(tmin.min())
 
 
-def figure(panels, out, cols, title, view):
+def figure(panels, out, cols, title, view, field):
     rows = math.ceil(len(panels) / cols)
-    f = plt.figure(figsize=(3.2 * cols, 3.2 * rows + 0.6))
+    f = plt.figure(figsize=(3.3 * cols + (1.2 if field else 0), 3.3 * rows + 0.4))
     for i, (path, label) in enumerate(panels):
         ax = f.add_subplot(rows, cols, i + 1, projection="3d")
-        draw(ax, path, label, view)
-    sm = cm.ScalarMappable(norm=colors.Normalize(TMIN, TMAX), cmap=cm.coolwarm)
-    f.colorbar(sm, ax=f.axes, shrink=0.5, label="smaller principal tension / Gs (blue: compression)")
+        draw(ax, path, label, view, field)
+    f.subplots_adjust(left=0.0, right=0.86 if field else 1.0, bottom=0.02, top=0.9, wspace=0.0, hspace=0.1)
+    if field:
+        sm = cm.ScalarMappable(norm=colors.Normalize(TMIN, TMAX), cmap=cm.coolwarm)
+        f.colorbar(sm, cax=f.add_axes([0.89, 0.25, 0.015, 0.5]), label="smaller principal tension / Gs (blue: compression)")
     if title:
         f.suptitle(title, fontsize=10)
     save_atomic(f, out, dpi=110)
@@ -113,6 +118,7 @@ def main():
     ap.add_argument("--title", default="")
     ap.add_argument("--sequence", help="a run directory: frames over its first tumbling flip")
     ap.add_argument("--frames", type=int, default=8)
+    ap.add_argument("--tension", action="store_true", help="colour by the smaller principal tension")
     ap.add_argument("--view", default="20,-110", help="elevation,azimuth in degrees (-90 = looking along +y)")
     a = ap.parse_intermixed_args()
     panels = []
@@ -141,7 +147,7 @@ def main():
         panels.append((path, label or f"γ̇t = {ts:g}"))
     if not panels:
         raise SystemExit("render_shapes: nothing to render")
-    figure(panels, a.out, min(a.cols, len(panels)), a.title, tuple(float(v) for v in a.view.split(",")))
+    figure(panels, a.out, min(a.cols, len(panels)), a.title, tuple(float(v) for v in a.view.split(",")), a.tension)
 
 
 if __name__ == "__main__":

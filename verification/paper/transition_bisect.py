@@ -6,7 +6,7 @@
 Reads every finished run s0.9_G<G>_L<LAMBDA>_<tag> that reached T_END, classifies it with
 paperlib.classify (tumbling: theta crosses -pi/2, mod pi, after gamma t = T_TRANSIENT), and
 prints the next G to run: LO and HI first (the bracket must tumble at LO and swing at HI), then
-midpoints (geometric while HI/LO > 1.5) until the bracket [largest tumbling G, smallest swinging G above it] is at most TOL
+midpoints (geometric while HI/LO > 3) until the bracket [largest tumbling G, smallest swinging G above it] is at most TOL
 wide. Exit status 0 with a G on stdout: run it; 1: converged (or stuck), the record
 figures/bisection_L<LAMBDA>_<tag>.json is written in both cases.
 """
@@ -66,8 +66,8 @@ def main():
             rec["Gc"] = 0.5 * (lo + hi)
             rec["uncertainty"] = 0.5 * (hi - lo)
             if hi - lo > tol * (1 + 1e-9):
-                # geometric midpoint while the bracket spans more than a factor 1.5, then arithmetic
-                nxt = float(fmt((lo * hi) ** 0.5 if hi > 1.5 * lo else 0.5 * (lo + hi)))
+                # geometric midpoint while the bracket spans more than a factor 3, then arithmetic
+                nxt = float(fmt((lo * hi) ** 0.5 if hi > 3 * lo else 0.5 * (lo + hi)))
             else:
                 rec["converged"] = True
     out = os.path.join(pl.RES, "figures")
