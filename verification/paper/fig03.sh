@@ -8,8 +8,13 @@
 source "$(dirname "$0")/common.sh"
 T=$(tq 3 12)
 run sph_G0.1_Re0 sphere_nh.toml "$T" --set shell.G=0.1
+# The step controller does not see the advective stability limit of AB2: at Re = 10 it grew dt to
+# 0.11 (CFL 3.4 at the wall speed 5, h = 0.156) and the run went unstable at t = 4.3 (a marker
+# thrown to the wall). Capped at the paper's dt = 0.02 (CFL 0.64) there.
 for Re in $(tq "0.01 10" "0.01 0.1 1 10"); do
-  run sph_G0.1_Re${Re}_fast sphere_nh.toml "$T" --set shell.G=0.1 --set flow.Re=$Re
+  cap=()
+  [ "$Re" = 10 ] && cap=(--set time.dt_max=0.02)
+  run sph_G0.1_Re${Re}_fast sphere_nh.toml "$T" --set shell.G=0.1 --set flow.Re=$Re "${cap[@]}"
 done
 for Re in $(tq "0.01" "0.01 0.1 1 10"); do
   run sph_G0.1_Re${Re}_paper sphere_nh.toml "$T" --set shell.G=0.1 --set flow.Re=$Re --set flow.scheme='"paper"' \
