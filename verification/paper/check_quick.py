@@ -14,7 +14,7 @@ sys.path.insert(0, HERE)
 import paperlib as pl  # noqa: E402
 
 if "PAPER_RES" not in os.environ:
-    pl.RES = os.path.join(HERE, "..", "..", "build", "paper-quick")
+    pl.RES = os.environ.get("PAPER_OUT", os.path.join(HERE, "..", "..", "build", "paper-quick"))  # as common.sh
 if "PAPER_TAG" not in os.environ:
     pl.TAG = "n32r2"
 
