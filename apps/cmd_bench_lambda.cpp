@@ -5,7 +5,8 @@
 // (flow.viscous_tol = 1e-10); optionally (--savings) the same runs without the warm start, without
 // the window, and with the previous fixed tolerance 1e-8, to measure what each saves. Runs are
 // interleaved and repeated (--repeats), medians reported; the machine is shared, so the process's CPU
-// time (all threads) is reported beside the wall time and its ratio is the robust one.
+// time (all threads) is reported beside the wall time and its ratio is the robust one. The tight
+// references run once (they measure the accuracy, not the time).
 //
 //   capsflow bench lambda --set flow.n=64 --set capsule.refine=3 --t-end 10
 //   capsflow bench lambda --lambda 5 --t-end 2 --savings --json
@@ -87,6 +88,7 @@ void run(const Args& a) {
   std::vector<nlohmann::json> last(cfg.size());
   for (int r = 0; r < a.repeats; ++r)
     for (std::size_t i = 0; i < cfg.size(); ++i) {  // interleaved: the load affects every configuration alike
+      if (r > 0 && cfg[i].name.rfind("reference", 0) == 0) continue;  // the references once (accuracy, not time)
       coupling::Scene s = base;
       s.lambda = cfg[i].lambda;
       cfg[i].edit(s);
