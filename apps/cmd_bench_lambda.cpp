@@ -43,6 +43,7 @@ struct Result {
   std::string config;
   double lambda = 1, wall = 0, cpu = 0, D = 0, theta = 0, dD = 0, dtheta = 0, per_eval = 0, ratio = 0, ratio_cpu = 0;
   long evaluations = 0, uniform = 0;
+  bool steady = false;  // by the run's own criterion (summary.json "steady")
 };
 
 nlohmann::json run_one(coupling::Scene s, const std::string& dir) {
@@ -110,8 +111,11 @@ void run(const Args& a) {
     q.ratio = q.wall / w1;
     q.cpu = median(cpus[i]);
     q.ratio_cpu = q.cpu / c1;
-    q.D = last[i]["steady"]["D_xz"];
-    q.theta = last[i]["steady"]["theta"];
+    // the mean over the run's last 20 % (a run that is not yet steady by its criterion reports no
+    // "steady" value, but the window mean compares like with like across the configurations)
+    q.D = last[i]["steady"]["window_mean"]["D_xz"];
+    q.theta = last[i]["steady"]["window_mean"]["theta"];
+    q.steady = last[i]["steady"]["steady"];
     q.evaluations = last[i]["cost"]["fluid_solves"];
     q.uniform = last[i]["cost"]["uniform_solves_this_process"];
     q.per_eval = double(q.uniform) / double(std::max(1L, q.evaluations));
@@ -128,7 +132,7 @@ void run(const Args& a) {
   for (const Result& q : out)
     j.push_back({{"config", q.config}, {"lambda", q.lambda}, {"wall_seconds", q.wall}, {"ratio_to_lambda1", q.ratio},
                  {"cpu_seconds", q.cpu}, {"cpu_ratio_to_lambda1", q.ratio_cpu},
-                 {"steady_D", q.D}, {"steady_theta", q.theta}, {"D_minus_reference", q.dD},
+                 {"mean_D_last_20pct", q.D}, {"mean_theta_last_20pct", q.theta}, {"steady", q.steady}, {"D_minus_reference", q.dD},
                  {"theta_minus_reference", q.dtheta}, {"evaluations", q.evaluations}, {"uniform_solves", q.uniform},
                  {"uniform_solves_per_evaluation", q.per_eval}, {"repeats", a.repeats}});
   write_atomic(a.out + "/bench_lambda.json", j.dump(2) + "\n");
@@ -136,7 +140,7 @@ void run(const Args& a) {
     std::cout << j.dump(2) << "\n";
     return;
   }
-  std::cout << "config                   lambda   wall[s]  /lambda=1   cpu[s]  /lambda=1  solves/eval   steady D   D - ref    theta - ref\n";
+  std::cout << "config                   lambda   wall[s]  /lambda=1   cpu[s]  /lambda=1  solves/eval   D (last 20%)   D - ref    theta - ref\n";
   for (const Result& q : out)
     std::cout << std::left << std::setw(24) << q.config << std::right << std::setw(7) << q.lambda << std::fixed
               << std::setprecision(1) << std::setw(10) << q.wall << std::setprecision(2) << std::setw(11) << q.ratio
