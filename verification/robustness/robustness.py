@@ -209,14 +209,18 @@ def _(ctx):
     return expect(rc, err, 2, r"run check volume_change failed.*--strict", summary(d)["failure"]["cause"] == "check")
 
 
-@case("3c NH G=1.0 to t=60: volume and mesh quality warned, not steady")
+@case("3c NH G=1.0 to t=60: mesh quality warned (volume iff over its threshold), not steady")
 def _(ctx):
+    # (with the paper's 3-point kernel this run also gained 6.6 % of volume; the divergence-free
+    # kernel, the default since issue 9, holds it, so the volume check must fire only if exceeded)
     d = ctx.dir("g1_t60")
     rc, out, err = ctx.run(["shear", SPHERE, "--out", d, "--set", "shell.G=1.0", "--set", "time.t_end=60", "-q", "--no-plot"])
     s = summary(d)
     fails = [f["check"] for f in s["checks"]["failed"]]
-    return expect(rc, err, 0, r"warning: run check", "min_angle" in fails and "volume_change" in fails,
-                  f"failed: {fails}; min angle {s['final']['min_angle_deg']:.1f}; steady: {s['steady']['steady']}")
+    over = s["max_abs_volume_change"] > s["checks"]["thresholds"]["volume_change"]
+    return expect(rc, err, 0, r"warning: run check", "min_angle" in fails and over == ("volume_change" in fails),
+                  f"failed: {fails}; min angle {s['final']['min_angle_deg']:.1f}; max |dV/V| {s['max_abs_volume_change']:.4f}; "
+                  f"steady: {s['steady']['steady']}")
 
 
 @case("3d lambda=0.1: warned if and only if |dV/V| exceeds the threshold")
