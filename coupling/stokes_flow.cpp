@@ -6,6 +6,7 @@
 #include <ostream>
 
 #include "common/error.hpp"
+#include "common/profile.hpp"
 
 namespace capsflow::coupling {
 
@@ -62,6 +63,7 @@ void SteadyStokesFlow::set_tolerance(double rtol) {
 }
 
 void SteadyStokesFlow::solve(const fluid::MacField& f, double, fluid::MacField& u, bool background) {
+  const profile::Scope prof(profile::kFluid);  // (window, variable-viscosity and full solves alike)
   ++solves_;
   const fluid::Walls walls = background ? fluid::Walls::shear(shear_, g_) : fluid::Walls{};
   if (u.u.size() != g_.size(fluid::Comp::U)) u = fluid::MacField(g_);
