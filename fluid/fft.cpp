@@ -87,6 +87,50 @@ void PlaneFFT::backward_chunk(int c, cplx* in, double* out) const {
                        out + k * nx_ * ny_);
 }
 
+PlanePairFFT::PlanePairFFT(const Grid& g, bool measure) : nx_(g.nx), ny_(g.ny), nxh_(g.nx / 2 + 1) {
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  fftw_setup_threads();
+  double* r = fftw_alloc_real(2 * real_plane());
+  fftw_complex* c = fftw_alloc_complex(2 * spectral_plane());
+  int n[2] = {ny_, nx_};
+  const bool aligned = (sizeof(double) * real_plane()) % 64 == 0 && (sizeof(cplx) * spectral_plane()) % 64 == 0;
+  const unsigned flags = (measure ? FFTW_MEASURE : FFTW_ESTIMATE) | (aligned ? 0u : unsigned(FFTW_UNALIGNED));
+  const int dr = int(real_plane()), ds = int(spectral_plane());
+  fftw_plan_with_nthreads(1);
+  for (int i = 0; i < 2; ++i) {
+    fwd_[i] = fftw_plan_many_dft_r2c(2, n, i + 1, r, nullptr, 1, dr, c, nullptr, 1, ds, flags);
+    bwd_[i] = fftw_plan_many_dft_c2r(2, n, i + 1, c, nullptr, 1, ds, r, nullptr, 1, dr, flags);
+  }
+  fftw_plan_with_nthreads(threads());
+  fftw_free(r);
+  fftw_free(c);
+}
+
+PlanePairFFT::~PlanePairFFT() {
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  for (void* p : {fwd_[0], fwd_[1], bwd_[0], bwd_[1]})
+    if (p) fftw_destroy_plan(static_cast<fftw_plan>(p));
+}
+
+void PlanePairFFT::forward(int m, const double* in, cplx* out) const {
+  fftw_execute_dft_r2c(static_cast<fftw_plan>(fwd_[m - 1]), const_cast<double*>(in), reinterpret_cast<fftw_complex*>(out));
+}
+
+void PlanePairFFT::backward(int m, cplx* in, double* out) const {
+  fftw_execute_dft_c2r(static_cast<fftw_plan>(bwd_[m - 1]), reinterpret_cast<fftw_complex*>(in), out);
+}
+
+bool all_zero(const double* b, const double* e) {
+  for (; b + 32 <= e; b += 32) {
+    bool nz = false;
+    for (int i = 0; i < 32; ++i) nz |= b[i] != 0.0;
+    if (nz) return false;
+  }
+  for (; b < e; ++b)
+    if (*b != 0.0) return false;
+  return true;
+}
+
 double k2(int m, int n, double h) {
   const double s = std::sin(M_PI * m / n);
   return 4 * s * s / (h * h);

@@ -44,6 +44,30 @@ private:
   void* cbwd_[2] = {nullptr, nullptr};
 };
 
+// 2D FFTs of one or two z-planes at any plane offset, with plans made once: the planes of a window
+// in chunks, each chunk through the same single-threaded plan whatever thread runs it. The plans
+// assume FFTW's alignment only if every plane offset keeps it (a plane's real and spectral sizes
+// are multiples of 64 bytes, arrays 64-byte aligned as Field and CField are).
+class PlanePairFFT {
+public:
+  explicit PlanePairFFT(const Grid& g, bool measure = true);
+  ~PlanePairFFT();
+  PlanePairFFT(const PlanePairFFT&) = delete;
+  PlanePairFFT& operator=(const PlanePairFFT&) = delete;
+  std::size_t real_plane() const { return std::size_t(nx_) * ny_; }
+  std::size_t spectral_plane() const { return std::size_t(ny_) * nxh_; }
+  void forward(int m, const double* in, cplx* out) const;  // m = 1 or 2 planes
+  void backward(int m, cplx* in, double* out) const;       // in destroyed; times nx*ny
+
+private:
+  int nx_, ny_, nxh_;
+  void* fwd_[2] = {nullptr, nullptr};
+  void* bwd_[2] = {nullptr, nullptr};
+};
+
+// True if every value in [b, e) is zero (NaN counts as non-zero).
+bool all_zero(const double* b, const double* e);
+
 // Wave number squared of the 3-point second difference: 4 sin^2(pi m / n) / h^2.
 double k2(int m, int n, double h);
 

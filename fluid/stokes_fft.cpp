@@ -30,17 +30,6 @@ namespace capsflow::fluid {
 
 namespace {
 constexpr int kChunk = 2;  // planes per FFT chunk (load balance; measured: 1-16 cost the same)
-
-bool all_zero(const double* b, const double* e) {  // NaN counts as non-zero
-  for (; b + 32 <= e; b += 32) {
-    bool nz = false;
-    for (int i = 0; i < 32; ++i) nz |= b[i] != 0.0;
-    if (nz) return false;
-  }
-  for (; b < e; ++b)
-    if (*b != 0.0) return false;
-  return true;
-}
 }
 
 StokesFFT::StokesFFT(const Grid& g, double alpha, double beta, bool measure)
@@ -71,27 +60,7 @@ StokesFFT::StokesFFT(const Grid& g, double alpha, double beta, bool measure)
     gyr_.push_back(gy.real());
     gyi_.push_back(gy.imag());
   }
-  // Bands of B = Dz^T Lc Dz (faces 1..nz-1), column by column: b0[l] = B(l,l), b1[l] = B(l+1,l),
-  // b2[l] = B(l+2,l); zero outside the matrix.
-  const int nz = g.nz;
-  const double h = g.hz;
-  b0_.assign(nz + 2, 0.0);
-  b1_.assign(nz + 2, 0.0);
-  b2_.assign(nz + 2, 0.0);
-  std::vector<double> a(nz), la(nz);
-  for (int l = 1; l < nz; ++l) {
-    std::fill(a.begin(), a.end(), 0.0);
-    a[l - 1] = 1 / h;  // Dz e_l
-    a[l] = -1 / h;
-    for (int k = 0; k < nz; ++k) {
-      const double am = k > 0 ? a[k - 1] : -a[0], ap = k + 1 < nz ? a[k + 1] : -a[nz - 1];
-      la[k] = (2 * a[k] - am - ap) / (h * h);
-    }
-    auto bj = [&](int j) { return (la[j - 1] - la[j]) / h; };  // (Dz^T y)_j
-    b0_[l] = bj(l);
-    if (l + 1 < nz) b1_[l] = bj(l + 1);
-    if (l + 2 < nz) b2_[l] = bj(l + 2);
-  }
+  modes::dz_lc_dz_bands(g.nz, g.hz, b0_, b1_, b2_);
 }
 
 void StokesFFT::set_coefficients(double alpha, double beta) {

@@ -2,66 +2,12 @@
 
 #include <algorithm>
 
+#include "fluid/simd_lanes.hpp"
+
 namespace capsflow::fluid::modes {
 
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
-#define CAPSFLOW_HAVE_AVX2_KERNELS 1
-#endif
-
-// Loops over the modes of local arrays that do not overlap (GCC ignores __restrict on locals).
-#if defined(__GNUC__) && !defined(__clang__)
-#define CAPSFLOW_IVDEP _Pragma("GCC ivdep")
-#else
-#define CAPSFLOW_IVDEP
-#endif
-
-// The helpers pass vectors by value; they are internal and inlined, so the ABI note GCC gives
-// for 32-byte vectors without -mavx does not apply.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
-
 namespace {
-// (re, im) of two modes / of one mode; unaligned, may alias the double arrays
-using v4 = double __attribute__((vector_size(32), aligned(8), may_alias));
-using v2 = double __attribute__((vector_size(16), aligned(8), may_alias));
-using v4i = long long __attribute__((vector_size(32)));
-using v2i = long long __attribute__((vector_size(16)));
-
-#define CAPSFLOW_INLINE inline __attribute__((always_inline))
-#define CAPSFLOW_LAMBDA_INLINE __attribute__((always_inline))
-CAPSFLOW_INLINE v4 swap_ri(v4 x) {
-#if defined(__clang__)
-  return __builtin_shufflevector(x, x, 1, 0, 3, 2);
-#else
-  return __builtin_shuffle(x, v4i{1, 0, 3, 2});
-#endif
-}
-CAPSFLOW_INLINE v2 swap_ri(v2 x) {
-#if defined(__clang__)
-  return __builtin_shufflevector(x, x, 1, 0);
-#else
-  return __builtin_shuffle(x, v2i{1, 0});
-#endif
-}
-template <class V>
-CAPSFLOW_INLINE V ld(const double* p) {
-  return *reinterpret_cast<const V*>(p);
-}
-template <class V>
-CAPSFLOW_INLINE void st(double* p, V x) {  // NOLINT
-  *reinterpret_cast<V*>(p) = x;
-}
-template <class V>
-CAPSFLOW_INLINE V pattern(double a, double b);  // (a, b, a, b)
-template <>
-CAPSFLOW_INLINE v4 pattern<v4>(double a, double b) {
-  return v4{a, b, a, b};
-}
-template <>
-CAPSFLOW_INLINE v2 pattern<v2>(double a, double b) {
-  return v2{a, b};
-}
+using namespace lanes;
 
 // 1. r = s (Dx fu + Dy fv - Tc q) on the cells (in the p row); the rhs kappa s fw + Gz r of M w on
 //    the faces and the forward substitution with L (in the w row; plane 0, the wall, set to 0).
@@ -178,6 +124,26 @@ CAPSFLOW_INLINE void row_kernel(const Bands& B, double beta, double s, Factors& 
   }
 }
 }  // namespace
+
+void dz_lc_dz_bands(int nz, double h, std::vector<double>& b0, std::vector<double>& b1, std::vector<double>& b2) {
+  b0.assign(nz + 2, 0.0);
+  b1.assign(nz + 2, 0.0);
+  b2.assign(nz + 2, 0.0);
+  std::vector<double> a(nz), la(nz);
+  for (int l = 1; l < nz; ++l) {
+    std::fill(a.begin(), a.end(), 0.0);
+    a[l - 1] = 1 / h;  // Dz e_l
+    a[l] = -1 / h;
+    for (int k = 0; k < nz; ++k) {
+      const double am = k > 0 ? a[k - 1] : -a[0], ap = k + 1 < nz ? a[k + 1] : -a[nz - 1];
+      la[k] = (2 * a[k] - am - ap) / (h * h);
+    }
+    auto bj = [&](int j) { return (la[j - 1] - la[j]) / h; };  // (Dz^T y)_j
+    b0[l] = bj(l);
+    if (l + 1 < nz) b1[l] = bj(l + 1);
+    if (l + 2 < nz) b2[l] = bj(l + 2);
+  }
+}
 
 void Factors::resize(int nz, int n) {
   const std::size_t n2 = 2 * std::size_t(n);

@@ -20,6 +20,10 @@ struct Bands {
   const double *dxr, *dxs, *gxr, *gxs;  // D_x, G_x as (re, re) and (-im, im) per mx
 };
 
+// Bands of B = Dz^T Lc Dz on the interior faces 1..nz-1 (Lc with odd ghosts at the walls), column
+// by column: b0[l] = B(l,l), b1[l] = B(l+1,l), b2[l] = B(l+2,l); sized nz + 2, zero outside.
+void dz_lc_dz_bands(int nz, double h, std::vector<double>& b0, std::vector<double>& b1, std::vector<double>& b2);
+
 // Factors of the modes m0..n-1 of one key row my (they depend only on kappa = kx^2 + ky^2).
 struct Factors {
   Field c0, ikap, ks;  // per mode: diagonal of Tc, 1/kappa, kappa s

@@ -1,80 +1,83 @@
 #include "fluid/stokes_window.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "common/error.hpp"
 #include "common/timer.hpp"
+#include "fluid/stokes_modes.hpp"
 #include "fluid/threads.hpp"
+
+// Per mode (kappa > 0) the window solves the pressure-eliminated system of StokesFFT (alpha = 0,
+// beta = mu): M w = kappa s fw + Gz r on the interior faces, r = s (Dx fu + Dy fv). Off the window
+// the rhs is zero, so with M_EE = L D L^T an exterior block (eliminated from its wall towards the
+// window) and M_EW its coupling to the window's faces (nonzero on its last two rows only),
+//     S = M_WW - z^T D^-1 z,   z = L^-1 M_EW  (z = 0 but on the last two rows T-1, T),
+//     w_T = -(D^-1 z w_W)_T     (the exterior face next to the window),
+// with z1 = (M(T-1,W0), M(T,W0) - e_T M(T-1,W0)), z2 = (0, M(T,W1)) for the window's end faces W0
+// (next to the exterior) and W1. The two exteriors do not couple (the window has at least two
+// interior faces when both exist). S is factorised L D L^T once per window.
 
 namespace capsflow::fluid {
 
 namespace {
-// Band of the full (p, w) system of one mode, entries K(r, c) for |r - c| <= 3.
-struct Band {
-  int n;
-  std::vector<std::array<double, 7>> a;
-  explicit Band(int n_) : n(n_), a(std::size_t(n_), std::array<double, 7>{}) {}
-  void add(int r, int c, double v) { a[std::size_t(r)][std::size_t(c - r + 3)] += v; }
-  double operator()(int r, int c) const { return std::abs(r - c) > 3 ? 0.0 : a[std::size_t(r)][std::size_t(c - r + 3)]; }
+// One step of L D L^T of a symmetric pentadiagonal matrix in elimination order: row t with
+// diagonal d, couplings o1 to row t-1 and o2 to row t-2; (id1, id2) = 1/D of rows t-1, t-2 and e1
+// = L(t-1, t-2) on entry, shifted on exit. Returns (e_t, f_t); id1 becomes 1/D_t.
+struct Ldl {
+  double id1 = 0, id2 = 0, e1 = 0;
+  void step(double d, double o1, double o2, double& e, double& f) {
+    f = o2 * id2;
+    const double g1 = o1 - o2 * e1;
+    e = g1 * id1;
+    const double id = 1 / (d - e * g1 - f * o2);
+    id2 = id1;
+    id1 = id;
+    e1 = e;
+  }
 };
 
-// The (p, w) system of StokesFFT::factorise (alpha = 0, beta = mu): p_k -> 2k, w_k -> 2k - 1.
-Band assemble(int nz, double hz, double mu, double kap) {
-  const double c1 = -mu / (hz * hz), c0 = mu * kap + 2 * mu / (hz * hz);
-  Band K(2 * nz - 1);
-  for (int k = 0; k < nz; ++k) {
-    const int r = 2 * k;
-    auto dterm = [&](int j, double coef) {  // -coef * (w_{j+1} - w_j)
-      if (j + 1 >= 1 && j + 1 <= nz - 1) K.add(r, 2 * (j + 1) - 1, -coef);
-      if (j >= 1 && j <= nz - 1) K.add(r, 2 * j - 1, coef);
-    };
-    dterm(k, (k == 0 || k == nz - 1) ? c0 - c1 : c0);
-    if (k > 0) dterm(k - 1, c1);
-    if (k < nz - 1) dterm(k + 1, c1);
-    K.add(r, r, -hz * kap);
-  }
-  for (int k = 1; k < nz; ++k) {
-    const int r = 2 * k - 1;
-    K.add(r, r, c0);
-    if (k > 1) K.add(r, r - 2, c1);
-    if (k < nz - 1) K.add(r, r + 2, c1);
-    K.add(r, 2 * k, 1 / hz);
-    K.add(r, 2 * k - 2, -1 / hz);
-  }
-  return K;
-}
-
-// (K_XX^{-1}) restricted to m x m at the end of block X = [b0, b0 + n) next to the window (at its
-// last rows if `last`, else its first rows).
-std::vector<double> inverse_corner(const Band& K, int b0, int n, int m, bool last) {
-  BandedLU L(n, 3, 3);
-  for (int r = 0; r < n; ++r)
-    for (int c = std::max(0, r - 3); c <= std::min(n - 1, r + 3); ++c) L.add(r, c, K(b0 + r, b0 + c));
-  L.factorise();
-  std::vector<double> Z(std::size_t(m) * m);
-  std::vector<double> e(static_cast<std::size_t>(n));
-  const int off = last ? n - m : 0;
-  for (int j = 0; j < m; ++j) {
-    std::fill(e.begin(), e.end(), 0.0);
-    e[std::size_t(off + j)] = 1.0;
-    L.solve(e.data(), 1);
-    for (int i = 0; i < m; ++i) Z[std::size_t(i) * m + j] = e[std::size_t(off + i)];
-  }
-  return Z;
+template <class T>
+void thomas_apply(int n, double c1, const double* tw, const double* tib, T* x, std::size_t stride) {
+  x[0] *= tib[0];
+  for (int j = 1; j < n; ++j) x[j * stride] = (x[j * stride] - c1 * x[(j - 1) * stride]) * tib[j];
+  for (int j = n - 2; j >= 0; --j) x[j * stride] -= tw[j + 1] * x[(j + 1) * stride];
 }
 }  // namespace
 
-StokesWindow::StokesWindow(const Grid& g, double mu) : g_(g), mu_(mu), nxh_(g.nx / 2 + 1) {
+StokesWindow::StokesWindow(const Grid& g, double mu, bool measure)
+    : g_(g), mu_(mu), nxh_(g.nx / 2 + 1), fft_(g, measure) {
   if (!(mu > 0)) throw Error("fluid::StokesWindow: viscosity must be positive");
-  for (int m = 0; m < nxh_; ++m) ex_.push_back(std::polar(1.0, 2 * M_PI * m / g.nx));
-  for (int m = 0; m < g.ny; ++m) ey_.push_back(std::polar(1.0, 2 * M_PI * m / g.ny));
+  if (g.nz < 2) throw Error("fluid::StokesWindow: nz must be at least 2");
+  for (int m = 0; m < nxh_; ++m) {
+    const cplx ex = std::polar(1.0, 2 * M_PI * m / g.nx);
+    const cplx gx = (1.0 - std::conj(ex)) / g.hx, dx = (ex - 1.0) / g.hx;  // G backward, D forward difference
+    for (double sg : {-1.0, 1.0}) {  // duplicated per (re, im) lane: (re, re), (-im, im)
+      dxr_.push_back(dx.real());
+      dxs_.push_back(sg * dx.imag());
+      gxr_.push_back(gx.real());
+      gxs_.push_back(sg * gx.imag());
+    }
+  }
+  for (int m = 0; m < g.ny; ++m) {
+    const cplx ey = std::polar(1.0, 2 * M_PI * m / g.ny);
+    const cplx gy = (1.0 - std::conj(ey)) / g.hy, dy = (ey - 1.0) / g.hy;
+    dyr_.push_back(dy.real());
+    dyi_.push_back(dy.imag());
+    gyr_.push_back(gy.real());
+    gyi_.push_back(gy.imag());
+  }
+  modes::dz_lc_dz_bands(g.nz, g.hz, b0_, b1_, b2_);
 }
 
 std::size_t StokesWindow::memory_bytes() const {
   std::size_t b = (su_.size() + sv_.size() + sw_.size() + sp_.size()) * sizeof(cplx);
-  for (const auto& m : modes_) b += std::size_t(m.pw.n()) * (10 * sizeof(double) + sizeof(int)) + 2 * m.tw.size() * sizeof(double);
+  for (const auto& k : keys_) b += k.bytes();
+  for (const auto& w : work_) b += w.size() * sizeof(double);
   return b;
 }
 
@@ -84,13 +87,12 @@ void StokesWindow::set_window(int k0, int k1) {
   k0_ = k0;
   k1_ = k1;
   Timer t;
-  const int nw = k1 - k0;
-  fc_ = std::make_unique<PlaneFFT>(g_, nw, false);
-  fw_ = std::make_unique<PlaneFFT>(g_, nw + 1, false);
-  su_.assign(fc_->spectral_size(), 0.0);
-  sv_.assign(fc_->spectral_size(), 0.0);
-  sp_.assign(fc_->spectral_size(), 0.0);
-  sw_.assign(fw_->spectral_size(), 0.0);
+  const std::size_t ps = fft_.spectral_plane(), nw = std::size_t(k1 - k0);
+  su_.assign(nw * ps, 0.0);
+  sv_.assign(nw * ps, 0.0);
+  sp_.assign(nw * ps, 0.0);
+  sw_.assign((nw + 1) * ps, 0.0);
+  work_.clear();
   factorise();
   setup_s_ = t.seconds();
 }
@@ -125,160 +127,168 @@ void StokesWindow::thomas_factors(double c0, double c1, std::vector<double>& tw,
 }
 
 void StokesWindow::factorise() {
-  const int nz = g_.nz, nyh = g_.ny / 2 + 1;
-  const double hz = g_.hz, c1 = -mu_ / (hz * hz);
-  const int i0 = k0_ == 0 ? 0 : 2 * k0_ - 1, i1 = k1_ == nz ? 2 * nz - 2 : 2 * k1_ - 1, nW = i1 - i0 + 1;
-  const int ntot = 2 * nz - 1;
-  modes_.assign(std::size_t(nxh_) * nyh, ModeFactors());
-  thomas_factors(2 * mu_ / (hz * hz), c1, m0w_, m0ib_);
+  const double hz = g_.hz;
+  thomas_factors(2 * mu_ / (hz * hz), -mu_ / (hz * hz), m0w_, m0ib_);
+  const int nkeys = g_.ny / 2 + 1;
+  keys_.resize(std::size_t(nkeys));
 #pragma omp parallel for num_threads(threads()) schedule(dynamic)
-  for (int key = 0; key < nxh_ * nyh; ++key) {
-    const int mx = key % nxh_, my = key / nxh_;
-    if (mx == 0 && my == 0) continue;
-    const double kap = k2(mx, g_.nx, g_.hx) + k2(my, g_.ny, g_.hy);
-    const Band K = assemble(nz, hz, mu_, kap);
-    BandedLU S(nW, 3, 3);
-    for (int r = i0; r <= i1; ++r)
-      for (int c = std::max(i0, r - 3); c <= std::min(i1, r + 3); ++c) S.add(r - i0, c - i0, K(r, c));
-    // Schur complements of the source-free exterior below (L) and above (R): 3x3 corners
-    if (i0 > 0) {
-      const int nL = i0, m = std::min(3, nL);
-      const std::vector<double> Z = inverse_corner(K, 0, nL, m, true);
-      for (int a = 0; a < std::min(3, nW); ++a)
-        for (int b = 0; b < std::min(3, nW); ++b) {
-          double s = 0;
-          for (int i = 0; i < m; ++i)
-            for (int j = 0; j < m; ++j) s += K(i0 + a, nL - m + i) * Z[std::size_t(i) * m + j] * K(nL - m + j, i0 + b);
-          if (s != 0) S.add(a, b, -s);
-        }
+  for (int key = 0; key < nkeys; ++key) factorise_key(key, keys_[std::size_t(key)]);
+}
+
+void StokesWindow::factorise_key(int key, window_modes::KeyFactors& F) const {
+  const Grid& g = g_;
+  const int nz = g.nz, nw = k1_ - k0_, n = nxh_, n2 = 2 * n, m0 = key == 0 ? 1 : 0;
+  const int lb = k0_ == 0 ? 1 : 0, lt = k1_ == nz ? nw - 1 : nw;  // interior faces (local)
+  const double ih2 = 1 / (g.hz * g.hz), be = mu_, c1 = -be * ih2, s = 1.0 / (double(g.nx) * g.ny);
+  const double ky2 = k2(key, g.ny, g.hy);
+  F.resize(nw, n);
+  std::vector<double> dd(std::size_t(nw) + 1), o1(dd.size()), o2(dd.size()), tw, tib;
+  auto put = [&](Field& x, int row, int m, double v) { x[std::size_t(row) * n2 + 2 * m] = x[std::size_t(row) * n2 + 2 * m + 1] = v; };
+  for (int m = m0; m < n; ++m) {
+    const double kap = k2(m, g.nx, g.hx) + ky2, a1 = 2 * be * kap;
+    // M on the interior faces j: diagonal, couplings to j-1 and j-2 (zero off 1..nz-1)
+    auto D = [&](int j) { return kap * (be * kap) + 2 * a1 * ih2 + be * b0_[std::size_t(j)]; };
+    auto O1 = [&](int j) { return j < 2 || j > nz - 1 ? 0.0 : a1 * -ih2 + be * b1_[std::size_t(j - 1)]; };
+    auto O2 = [&](int j) { return j < 3 || j > nz - 1 ? 0.0 : be * b2_[std::size_t(j - 2)]; };
+    for (int l = lb; l <= lt; ++l) {
+      const int j = k0_ + l;
+      dd[std::size_t(l)] = D(j);
+      o1[std::size_t(l)] = l - 1 >= lb ? O1(j) : 0.0;
+      o2[std::size_t(l)] = l - 2 >= lb ? O2(j) : 0.0;
     }
-    if (i1 < ntot - 1) {
-      const int nR = ntot - 1 - i1, m = std::min(3, nR);
-      const std::vector<double> Z = inverse_corner(K, i1 + 1, nR, m, false);
-      for (int a = std::max(0, nW - 3); a < nW; ++a)
-        for (int b = std::max(0, nW - 3); b < nW; ++b) {
-          double s = 0;
-          for (int i = 0; i < m; ++i)
-            for (int j = 0; j < m; ++j) s += K(i0 + a, i1 + 1 + i) * Z[std::size_t(i) * m + j] * K(i1 + 1 + j, i0 + b);
-          if (s != 0) S.add(a, b, -s);
-        }
+    double e, f;
+    if (k0_ >= 2) {  // faces 1..k0-1 below, eliminated upwards; T = k0 - 1
+      Ldl L;
+      for (int j = 1; j < k0_; ++j) L.step(D(j), O1(j), O2(j), e, f);
+      const double za = O2(k0_), zt = O1(k0_) - L.e1 * za, z2 = O2(k0_ + 1);
+      dd[0] -= za * za * L.id2 + zt * zt * L.id1;
+      if (1 <= lt) {
+        o1[1] -= zt * z2 * L.id1;
+        dd[1] -= z2 * z2 * L.id1;
+      }
+      put(F.xb, 0, m, L.id1 * zt);
+      put(F.xb, 1, m, L.id1 * z2);
     }
-    S.factorise();
-    ModeFactors& F = modes_[std::size_t(key)];
-    F.pw = std::move(S);
-    thomas_factors(mu_ * kap + 2 * mu_ / (hz * hz), c1, F.tw, F.tib);
+    if (k1_ <= nz - 2) {  // faces nz-1..k1+1 above, eliminated downwards; T = k1 + 1
+      Ldl L;
+      for (int j = nz - 1; j > k1_; --j) L.step(D(j), O1(j + 1), O2(j + 2), e, f);
+      const double za = O2(k1_ + 2), zt = O1(k1_ + 1) - L.e1 * za, z2 = O2(k1_ + 1);
+      dd[std::size_t(nw)] -= za * za * L.id2 + zt * zt * L.id1;
+      if (nw - 1 >= lb) {
+        o1[std::size_t(nw)] -= zt * z2 * L.id1;
+        dd[std::size_t(nw - 1)] -= z2 * z2 * L.id1;
+      }
+      put(F.xt, 0, m, L.id1 * zt);
+      put(F.xt, 1, m, L.id1 * z2);
+    }
+    Ldl L;
+    for (int l = lb; l <= lt; ++l) {
+      L.step(dd[std::size_t(l)], o1[std::size_t(l)], o2[std::size_t(l)], e, f);
+      put(F.e, l, m, e);
+      put(F.f, l, m, f);
+      put(F.invd, l, m, L.id1);
+    }
+    const double c0 = be * kap + 2 * be * ih2;
+    thomas_factors(c0, c1, tw, tib);
+    for (int j = 0; j < nw; ++j) {
+      put(F.ib, j, m, tib[std::size_t(j)]);
+      put(F.t, j, m, tw[std::size_t(j)]);
+    }
+    put(F.c0, 0, m, c0);
+    put(F.ikap, 0, m, 1 / kap);
+    put(F.ks, 0, m, kap * s);
   }
 }
 
-namespace {
-template <class T>
-void thomas_apply(int n, double c1, const double* tw, const double* tib, T* x) {
-  x[0] *= tib[0];
-  for (int j = 1; j < n; ++j) x[j] = (x[j] - c1 * x[j - 1]) * tib[j];
-  for (int j = n - 2; j >= 0; --j) x[j] -= tw[j + 1] * x[j + 1];
+// The mean flow (mode (0, 0)): u, v by the condensed Tc; w = 0; p_k = hz sum_{faces 1..k} f_w
+// (p_0 = 0), its mean over the box removed (the exterior above the window carries the last value).
+void StokesWindow::solve_mode0(double s) {
+  const int nz = g_.nz, nw = k1_ - k0_;
+  const double hz = g_.hz, c1 = -mu_ / (hz * hz);
+  const std::size_t ps = fft_.spectral_plane();
+  thomas_apply(nw, c1, m0w_.data(), m0ib_.data(), su_.data(), ps);
+  thomas_apply(nw, c1, m0w_.data(), m0ib_.data(), sv_.data(), ps);
+  cplx acc = 0.0, sum = 0.0;
+  for (int j = 0; j < nw; ++j) {
+    const int k = k0_ + j;
+    if (k >= 1) acc += hz * sw_[j * ps];
+    sp_[j * ps] = acc;
+    sum += acc;
+  }
+  if (k1_ < nz) acc += hz * sw_[nw * ps];  // face k1 (inside the box): the pressure above the window
+  sum += double(nz - k1_) * acc;
+  const cplx mean = sum / double(nz);
+  for (int j = 0; j < nw; ++j) {
+    su_[j * ps] *= s;
+    sv_[j * ps] *= s;
+    sp_[j * ps] = s * (sp_[j * ps] - mean);
+  }
+  for (int j = 0; j <= nw; ++j) sw_[j * ps] = 0.0;
 }
-}  // namespace
 
+// One parallel region per solve, as StokesFFT: the window's plane FFTs in chunks of two planes (the
+// same plans whatever thread runs a chunk), the row pairs, the inverse FFTs. A chunk of zero force
+// has a zero transform. The result does not depend on the thread count.
 void StokesWindow::solve(const MacField& f, MacField& u, Field& p) {
   if (!has_window()) throw Error("fluid::StokesWindow: no window set");
   const Grid& g = g_;
-  const int nz = g.nz, nw = k1_ - k0_, nxh = nxh_, ny = g.ny;
-  const std::size_t plane = g.plane(), off = std::size_t(k0_) * plane;
+  const int nz = g.nz, nw = k1_ - k0_, ny = g.ny, n2 = 2 * nxh_, nkeys = ny / 2 + 1;
+  const std::size_t pr = g.plane(), ps = fft_.spectral_plane(), off = std::size_t(k0_) * pr;
   if (u.u.size() != g.size(Comp::U)) u = MacField(g);
   if (p.size() != g.cells()) p.assign(g.cells(), 0.0);
-  fc_->forward(f.u.data() + off, su_.data());
-  fc_->forward(f.v.data() + off, sv_.data());
-  fw_->forward(f.w.data() + off, sw_.data());  // faces k0..k1
-  const double hz = g.hz, c1 = -mu_ / (hz * hz);
-  const int i0 = k0_ == 0 ? 0 : 2 * k0_ - 1, i1 = k1_ == nz ? 2 * nz - 2 : 2 * k1_ - 1, nW = i1 - i0 + 1;
-  const std::size_t splane = std::size_t(ny) * nxh;  // spectral plane
-  const double scale = 1.0 / (double(g.nx) * g.ny);
-#pragma omp parallel num_threads(threads())
+  const int T = threads(), nc = (nw + 2) / 2;  // chunks of the nw + 1 face planes (and nw cell planes)
+  if (int(work_.size()) < T) work_.resize(std::size_t(T));
+  for (int i = 0; i < T; ++i)
+    if (work_[std::size_t(i)].size() != std::size_t(nw + 2) * n2) work_[std::size_t(i)].assign(std::size_t(nw + 2) * n2, 0.0);
+  const double s = 1.0 / (double(g.nx) * ny);
+  const window_modes::Shape S{nw,           nxh_,        k0_ == 0 ? 1 : 0, k1_ == nz ? nw - 1 : nw, k0_ == 0,
+                              k1_ == nz,    1 / g.hz,    -mu_ / (g.hz * g.hz), s, dxr_.data(), dxs_.data(),
+                              gxr_.data(),  gxs_.data()};
+  auto forward = [&](int m, const double* in, cplx* out) {
+    if (m <= 0) return;
+    if (all_zero(in, in + std::size_t(m) * pr))
+      std::fill(out, out + std::size_t(m) * ps, cplx(0.0));
+    else
+      fft_.forward(m, in, out);
+  };
+  auto base = [&](CField& x, int my) { return reinterpret_cast<double*>(x.data() + std::size_t(my) * nxh_); };
+#pragma omp parallel num_threads(T)
   {
-    std::vector<cplx> cu(std::size_t(nxh) * nw), cv(cu.size()), cp(cu.size()), cw(std::size_t(nxh) * (nw + 1));
-    std::vector<cplx> b(static_cast<std::size_t>(nW)), eta(static_cast<std::size_t>(nw)), wv(static_cast<std::size_t>(nw + 1));
-#pragma omp for schedule(static)
-    for (int my = 0; my < ny; ++my) {
-      for (int j = 0; j <= nw; ++j) {  // gather the row my of every plane: [mx][j]
-        const std::size_t row = std::size_t(j) * splane + std::size_t(my) * nxh;
-        for (int mx = 0; mx < nxh; ++mx) {
-          cw[std::size_t(mx) * (nw + 1) + j] = sw_[row + mx];
-          if (j < nw) {
-            cu[std::size_t(mx) * nw + j] = su_[row + mx];
-            cv[std::size_t(mx) * nw + j] = sv_[row + mx];
-          }
-        }
-      }
-      for (int mx = 0; mx < nxh; ++mx) {
-        cplx* U = &cu[std::size_t(mx) * nw];
-        cplx* V = &cv[std::size_t(mx) * nw];
-        cplx* W = &cw[std::size_t(mx) * (nw + 1)];
-        cplx* P = &cp[std::size_t(mx) * nw];
-        if (mx == 0 && my == 0) {  // the mean flow: u, v by Tc; w = 0; p by the w equation
-          thomas_apply(nw, c1, m0w_.data(), m0ib_.data(), U);
-          thomas_apply(nw, c1, m0w_.data(), m0ib_.data(), V);
-          cplx acc = 0.0, sum = 0.0;  // p_k = hz sum_{faces 1..k} f_w (p_0 = 0), mean removed
-          for (int j = 0; j < nw; ++j) {
-            const int k = k0_ + j;
-            if (k >= 1) acc += hz * W[j];
-            P[j] = acc;
-            sum += acc;
-          }
-          if (k1_ < nz) acc += hz * W[nw];  // face k1 (inside the box): the pressure above the window
-          sum += double(nz - k1_) * acc;
-          const cplx mean = sum / double(nz);
-          for (int j = 0; j < nw; ++j) P[j] -= mean;
-          for (int j = 0; j <= nw; ++j) W[j] = 0.0;
-          continue;
-        }
-        const ModeFactors& F = modes_[std::size_t(mx + nxh * std::min(my, ny - my))];
-        const cplx ex = ex_[std::size_t(mx)], ey = ey_[std::size_t(my)];
-        const cplx gx = (1.0 - std::conj(ex)) / g.hx, gy = (1.0 - std::conj(ey)) / g.hy;  // G: backward
-        const cplx dx = (ex - 1.0) / g.hx, dy = (ey - 1.0) / g.hy;                      // D: forward
-        const double kap = k2(mx, g.nx, g.hx) + k2(my, ny, g.hy);
-        for (int j = 0; j < nw; ++j) {
-          const int k = k0_ + j;
-          b[std::size_t(2 * k - i0)] = hz * (dx * U[j] + dy * V[j]);
-          eta[std::size_t(j)] = gy * U[j] - gx * V[j];
-        }
-        for (int j = 0; j <= nw; ++j) {
-          const int k = k0_ + j;
-          if (k >= 1 && k <= nz - 1) b[std::size_t(2 * k - 1 - i0)] = W[j];
-        }
-        F.pw.solve1(b.data());
-        for (int j = 0; j <= nw; ++j) {
-          const int k = k0_ + j;
-          wv[std::size_t(j)] = (k >= 1 && k <= nz - 1) ? b[std::size_t(2 * k - 1 - i0)] : cplx(0.0);
-        }
-        thomas_apply(nw, c1, F.tw.data(), F.tib.data(), eta.data());
-        const double ik = 1.0 / kap;
-        for (int j = 0; j < nw; ++j) {
-          const cplx aj = -(wv[std::size_t(j + 1)] - wv[std::size_t(j)]) / hz;  // a = dx u + dy v = -Dz w
-          U[j] = -(gx * aj + dy * eta[std::size_t(j)]) * ik;
-          V[j] = (dx * eta[std::size_t(j)] - gy * aj) * ik;
-          P[j] = b[std::size_t(2 * (k0_ + j) - i0)];
-        }
-        for (int j = 0; j <= nw; ++j) W[j] = wv[std::size_t(j)];
-      }
-      for (int j = 0; j <= nw; ++j) {  // scatter, with the 1 / (nx ny) of the backward transforms
-        const std::size_t row = std::size_t(j) * splane + std::size_t(my) * nxh;
-        for (int mx = 0; mx < nxh; ++mx) {
-          sw_[row + mx] = scale * cw[std::size_t(mx) * (nw + 1) + j];
-          if (j < nw) {
-            su_[row + mx] = scale * cu[std::size_t(mx) * nw + j];
-            sv_[row + mx] = scale * cv[std::size_t(mx) * nw + j];
-            sp_[row + mx] = scale * cp[std::size_t(mx) * nw + j];
-          }
-        }
+    int id = 0;
+#ifdef _OPENMP
+    id = omp_get_thread_num();
+#endif
+    double* work = work_[std::size_t(id)].data();
+#pragma omp for schedule(dynamic, 1)
+    for (int c = 0; c < nc; ++c) {
+      const int j = 2 * c, mf = std::min(2, nw + 1 - j), mc = std::min(2, nw - j);
+      forward(mc, f.u.data() + off + j * pr, su_.data() + j * ps);
+      forward(mc, f.v.data() + off + j * pr, sv_.data() + j * ps);
+      forward(mf, f.w.data() + off + j * pr, sw_.data() + j * ps);  // faces k0..k1
+    }
+#pragma omp for schedule(dynamic, 1)
+    for (int key = 0; key < nkeys; ++key) {
+      if (key == 0) solve_mode0(s);
+      for (int my : {key, ny - key}) {  // the rows my, ny - my share the factors
+        const window_modes::Row R{base(su_, my), base(sv_, my), base(sw_, my), base(sp_, my),
+                                  2 * ps,        dyr_[my],      dyi_[my],      gyr_[my],     gyi_[my]};
+        window_modes::solve_row(S, keys_[std::size_t(key)], work, key == 0 ? 1 : 0, R);
+        if (key == 0 || 2 * key == ny) break;  // a row of its own
       }
     }
+#pragma omp for schedule(dynamic, 1)
+    for (int c = 0; c < nc; ++c) {
+      const int j = 2 * c, mf = std::min(2, nw + 1 - j), mc = std::min(2, nw - j);
+      if (mc > 0) {
+        fft_.backward(mc, su_.data() + j * ps, u.u.data() + off + j * pr);
+        fft_.backward(mc, sv_.data() + j * ps, u.v.data() + off + j * pr);
+        fft_.backward(mc, sp_.data() + j * ps, p.data() + off + j * pr);
+      }
+      fft_.backward(mf, sw_.data() + j * ps, u.w.data() + off + j * pr);
+    }
   }
-  fc_->backward(su_.data(), u.u.data() + off);
-  fc_->backward(sv_.data(), u.v.data() + off);
-  fw_->backward(sw_.data(), u.w.data() + off);
-  fc_->backward(sp_.data(), p.data() + off);
-  if (k0_ == 0) std::fill(u.w.begin(), u.w.begin() + std::ptrdiff_t(plane), 0.0);
-  if (k1_ == nz) std::fill(u.w.begin() + std::ptrdiff_t(std::size_t(nz) * plane), u.w.end(), 0.0);
+  if (k0_ == 0) std::fill(u.w.begin(), u.w.begin() + std::ptrdiff_t(pr), 0.0);
+  if (k1_ == nz) std::fill(u.w.begin() + std::ptrdiff_t(std::size_t(nz) * pr), u.w.end(), 0.0);
 }
 
 void StokesWindow::couette(const Walls& walls, MacField& u, Field& p) const {

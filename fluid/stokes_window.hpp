@@ -7,27 +7,32 @@
 //
 // Why: an immersed capsule's force lives on the planes its kernel reaches, and the capsule needs
 // the velocity only there (Stokes flow has no state). FFT in x, y on the window's planes only;
-// per Fourier mode the source-free exterior (with its wall) is condensed exactly onto the window:
-//   * the (p, w) system of StokesFFT (u, v eliminated through a = dx u + dy v = -Dz w) is banded
-//     (bandwidth 3); its Schur complement onto the window's unknowns differs from the window's own
-//     block only in a 3x3 corner at each end (K_WL K_LL^-1 K_LW), computed once per window;
-//   * u, v follow from a and the vertical vorticity eta = gy u - gx v, which obeys the tridiagonal
-//     u-equation without pressure (Tc eta = gy f_u - gx f_v); its exterior condenses to a modified
-//     end pivot; then u = -(gx a + dy eta) / k^2, v = (dx eta - gy a) / k^2.
-// The window's work is proportional to its planes: a capsule spanning a third of the box costs a
-// third of a full solve. Same discrete solution as StokesFFT to round-off (tested).
+// per Fourier mode the source-free exterior (with its wall) is condensed exactly onto the window,
+// in the pressure-eliminating form of StokesFFT (see stokes_fft.cpp):
+//   * M w = kappa s fw + Gz r (symmetric positive definite pentadiagonal on the interior faces,
+//     rhs zero off the window): each exterior condenses onto a symmetric 2x2 corner of the window's
+//     block (z^T D^-1 z, z = L^-1 M_EW of the exterior's L D L^T); its faces next to the window follow
+//     from the window's two end faces (w_E = -L^-T D^-1 z w_W, one row). Then p from
+//     kappa p = -(Tc Dz w + r) on the window's cells;
+//   * u, v follow from a = dx u + dy v = -Dz w and the vertical vorticity eta = gy u - gx v, which
+//     obeys the tridiagonal u-equation without pressure (Tc eta = gy f_u - gx f_v); its exterior
+//     condenses to a modified end pivot; then u = -(gx a + dy eta) / k^2, v = (dx eta - gy a) / k^2.
+// The factors of the condensed systems are made once per window (O(nz) per mode); a solve costs the
+// window's planes: the FFTs of those planes (in chunks of two planes, plans made once) and the
+// vectorised mode kernel (stokes_window_modes.hpp). Same discrete solution as StokesFFT to
+// round-off (tested).
 #include <memory>
 #include <vector>
 
-#include "fluid/banded.hpp"
 #include "fluid/fft.hpp"
 #include "fluid/operators.hpp"
+#include "fluid/stokes_window_modes.hpp"
 
 namespace capsflow::fluid {
 
 class StokesWindow {
 public:
-  StokesWindow(const Grid& g, double mu);
+  StokesWindow(const Grid& g, double mu, bool measure = true);
   // Cells k0 <= k < k1 (0 <= k0 < k1 <= nz). Refactorises only if the window changed.
   void set_window(int k0, int k1);
   int k0() const { return k0_; }
@@ -43,21 +48,22 @@ public:
   std::size_t memory_bytes() const;
 
 private:
-  struct ModeFactors {
-    BandedLU pw;                  // condensed (p, w) system of the window
-    std::vector<double> tw, tib;  // Thomas multipliers and inverse pivots of the condensed Tc (eta; u, v of mode 0)
-  };
   void factorise();
+  void factorise_key(int key, window_modes::KeyFactors& F) const;
   void thomas_factors(double c0, double c1, std::vector<double>& tw, std::vector<double>& tib) const;
+  void solve_mode0(double s);
 
   Grid g_;
   double mu_;
   int k0_ = 0, k1_ = 0, nxh_;
-  std::unique_ptr<PlaneFFT> fc_, fw_;  // cell planes, face planes of the window
-  std::vector<ModeFactors> modes_;     // one per distinct k^2 (key mx + nxh min(my, ny - my))
-  std::vector<double> m0w_, m0ib_;     // mode (0, 0): condensed Tc for the mean u, v
+  PlanePairFFT fft_;
+  std::vector<window_modes::KeyFactors> keys_;  // one per row pair (my, ny - my), my = 0..ny/2
+  std::vector<double> m0w_, m0ib_;              // mode (0, 0): condensed Tc for the mean u, v
+  std::vector<double> b0_, b1_, b2_;            // bands of Dz^T Lc Dz (stokes_modes.hpp)
+  Field dxr_, dxs_, gxr_, gxs_;                 // D_x, G_x per mx as (re, re), (-im, im)
+  std::vector<double> dyr_, dyi_, gyr_, gyi_;   // D_y, G_y per my
   CField su_, sv_, sw_, sp_;
-  std::vector<cplx> ex_, ey_;
+  std::vector<Field> work_;  // per thread: b = Dz w of one row
   double setup_s_ = 0;
 };
 

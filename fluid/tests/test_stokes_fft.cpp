@@ -2,6 +2,7 @@
 // coupled banded LU (StokesBanded), Couette exact.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -201,4 +202,35 @@ TEST_CASE("stokes_fft: bitwise the same solution on 1 and 2 threads") {
   set_threads(saved);
   for (int c = 0; c < 3; ++c) CHECK(u[0][c] == u[1][c]);
   CHECK(p[0] == p[1]);
+}
+
+TEST_CASE("stokes window: bitwise the same solution on 1 and 2 threads and with the baseline kernels") {
+  const Grid g(12, 10, 14, 1.0, 0.9, 1.2);  // 7 modes per row: the one-mode tail too
+  for (const auto& w : {std::array<int, 2>{3, 8}, std::array<int, 2>{0, 6}, std::array<int, 2>{9, 14}}) {
+    CAPTURE(w[0]);
+    CAPTURE(w[1]);
+    MacField f = random_force(g, 11);
+    const std::size_t pl = g.plane();
+    for (int c = 0; c < 3; ++c)  // the window's force only
+      for (std::size_t n = 0; n < f[c].size(); ++n) {
+        const int k = int(n / pl);
+        if (k < w[0] || k > (c == 2 ? w[1] : w[1] - 1)) f[c][n] = 0.0;
+      }
+    MacField u[3];
+    Field p[3];
+    const int saved = threads();
+    for (int r = 0; r < 3; ++r) {
+      set_threads(r == 1 ? 2 : 1);
+      modes::use_baseline_kernels(r == 2);
+      StokesWindow s(g, 0.8, false);
+      s.set_window(w[0], w[1]);
+      s.solve(f, u[r], p[r]);
+    }
+    set_threads(saved);
+    modes::use_baseline_kernels(false);
+    for (int r = 1; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) CHECK(u[0][c] == u[r][c]);
+      CHECK(p[0] == p[r]);
+    }
+  }
 }
