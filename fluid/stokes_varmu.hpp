@@ -85,7 +85,7 @@ public:
     for (const MacField* f : {&tu_, &tr_, &tg_, &cr_, &cz_, &cd_, &cq_, &best_, &src_, &du_, &uprev_})
       b += 3 * f->u.size() * sizeof(double);
     b += (s_.size() + pi_.size() + dpi_.size() + pprev_.size()) * sizeof(double) + E_.size() * (sizeof(Face) + 2 * sizeof(double));
-    b += std::size_t(Vl_.size() + Zw_.size()) * sizeof(double);
+    b += std::size_t(Vl_.size()) * sizeof(double);
     return b + pre_.memory_bytes();
   }
 
@@ -100,7 +100,8 @@ private:
   void apply_minv(const Eigen::VectorXd& v, MacField& u, Field& p);           // M^{-1} of v on E
   void defect(const MacField& u, const Field& p, const Walls& walls, Eigen::VectorXd& out) const;  // N on E
   void scale_pressure(Field& p) const;                                       // p = s pi
-  void uniform_solve(const MacField& src, MacField& u, Field& p, const Walls& walls);  // A_ref, window or box
+  // A_ref, window or box; src vanishing off the planes [sk0, sk1) (if sk0 < sk1: see StokesWindow::solve)
+  void uniform_solve(const MacField& src, MacField& u, Field& p, const Walls& walls, int sk0 = 0, int sk1 = 0);
   void choose_window();
   KrylovReport solve_gmres(const MacField& f, MacField& u, Field& p, const Walls& walls, bool guess);
   KrylovReport solve_cg(const MacField& f, MacField& u, Field& p, const Walls& walls, bool guess);
@@ -139,7 +140,6 @@ private:
   bool windowed_ = false;
   std::unique_ptr<StokesWindow> win_;
   Eigen::MatrixXd Vl_;                     // local Krylov basis
-  Eigen::MatrixXd Zw_;                     // M^{-1} v_j on the solve's planes (u, v, p, w)
 };
 
 }  // namespace capsflow::fluid

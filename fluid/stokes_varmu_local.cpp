@@ -97,7 +97,8 @@ void StokesVarMu::set_output_window(int k0, int k1) {
 }
 
 // The window: the caller's planes and the defect's stencils (E and one plane on either side); kept
-// while it holds them, else rebuilt with one plane to spare (StokesWindow::set_window refactorises).
+// while it holds them, else rebuilt to fit them (StokesWindow::set_window refactorises: O(nz) per
+// mode, ~0.5 window solve; a spare plane on either side cost more in every solve than that).
 void StokesVarMu::choose_window() {
   const int nz = g_.nz;
   if (alpha_ != 0 || out_k1_ <= out_k0_) {
@@ -112,17 +113,15 @@ void StokesVarMu::choose_window() {
   k0 = std::max(0, k0);
   k1 = std::min(nz, k1);
   if (windowed_ && win_->k0() <= k0 && win_->k1() >= k1 && win_->viscosity() == beta_ * mu_ref_) return;
-  k0 = std::max(0, k0 - 1);
-  k1 = std::min(nz, k1 + 1);
   windowed_ = k1 - k0 <= (3 * nz) / 5;  // a window of most of the box gains nothing
   if (!windowed_) return;
   if (!win_ || win_->viscosity() != beta_ * mu_ref_) win_ = std::make_unique<StokesWindow>(g_, beta_ * mu_ref_);
   win_->set_window(k0, k1);
 }
 
-void StokesVarMu::uniform_solve(const MacField& src, MacField& u, Field& p, const Walls& walls) {
+void StokesVarMu::uniform_solve(const MacField& src, MacField& u, Field& p, const Walls& walls, int sk0, int sk1) {
   if (!windowed_) return pre_.solve(src, u, p, walls);
-  win_->solve(src, u, p);
+  win_->solve(src, u, p, sk0, sk1);
   if (walls.u_bottom != 0 || walls.u_top != 0) {  // + the Couette flow of the walls (exact for f = 0)
     const std::size_t plane = g_.plane();
     for (int k = win_->k0(); k < win_->k1(); ++k) {
@@ -139,7 +138,7 @@ void StokesVarMu::scale_pressure(Field& p) const {
 // (u, p) = M^{-1} (v on E, 0): one uniform solve with homogeneous walls.
 void StokesVarMu::apply_minv(const Eigen::VectorXd& v, MacField& u, Field& p) {
   for (std::size_t q = 0; q < E_.size(); ++q) src_[E_[q].comp][E_[q].n] = v[Eigen::Index(q)] / E_[q].sf;
-  uniform_solve(src_, u, p, Walls{});
+  uniform_solve(src_, u, p, Walls{}, ek0_, ek1_);  // the source lives on E: cells ek0..ek1-1, faces up to ek1
   for (const Face& e : E_) src_[e.comp][e.n] = 0.0;
   scale_pressure(p);
 }
@@ -233,27 +232,11 @@ KrylovReport StokesVarMu::solve_local(const MacField& f, MacField& u, Field& p, 
   double rn = r0;
   Vec de = Vec::Zero(ne), w, y;
   const int m = std::max(opt_.restart, 100);
-  // The preconditioned fields M^{-1} v_j of the iterations, on the solve's planes, while they fit
-  // in kStoreBytes: then X = Z + sum_j y_j M^{-1} v_j needs no final solve.
+  // X = Z + M^{-1} de by one more solve at the end (storing the fields M^{-1} v_j of the
+  // iterations instead costs more in copies than that solve: measured, docs/fluid.md)
   const std::size_t plane = g_.plane();
   const int wk0 = windowed_ ? win_->k0() : 0, wk1 = windowed_ ? win_->k1() : g_.nz;
   const std::size_t wcells = std::size_t(wk1 - wk0) * plane, wb = std::size_t(wk0) * plane;
-  const Eigen::Index zrows = Eigen::Index(4 * wcells + plane);
-  constexpr std::size_t kStoreBytes = std::size_t(256) << 20;
-  const int zcap = int(std::min<std::size_t>(std::size_t(m), kStoreBytes / (sizeof(double) * std::size_t(zrows))));
-  bool stored = true;
-  auto store = [&](int j) {
-    if (j >= zcap) {
-      stored = false;
-      return;
-    }
-    if (Zw_.rows() != zrows || Zw_.cols() < j + 1) Zw_.conservativeResize(zrows, std::max<Eigen::Index>({j + 1, 8, 2 * Zw_.cols()}));
-    double* z = Zw_.col(j).data();
-    std::copy(tu_.u.begin() + std::ptrdiff_t(wb), tu_.u.begin() + std::ptrdiff_t(wb + wcells), z);
-    std::copy(tu_.v.begin() + std::ptrdiff_t(wb), tu_.v.begin() + std::ptrdiff_t(wb + wcells), z + wcells);
-    std::copy(tp_.begin() + std::ptrdiff_t(wb), tp_.begin() + std::ptrdiff_t(wb + wcells), z + 2 * wcells);
-    std::copy(tu_.w.begin() + std::ptrdiff_t(wb), tu_.w.begin() + std::ptrdiff_t(wb + wcells + plane), z + 3 * wcells);
-  };
   if (rn > target) {
     if (Vl_.rows() != ne || Vl_.cols() != m + 1) Vl_.resize(ne, m + 1);
     Eigen::MatrixXd H(m + 1, m);
@@ -269,7 +252,6 @@ KrylovReport StokesVarMu::solve_local(const MacField& f, MacField& u, Field& p, 
         ++rep.iterations;
         ++rep.solves;
         apply_minv(Vl_.col(j), tu_, tp_);  // K v = v + N(M^{-1} v)
-        if (stored) store(j);
         defect(tu_, tp_, Walls{}, w);
         w += Vl_.col(j);
         const double w0 = w.norm();
@@ -303,7 +285,6 @@ KrylovReport StokesVarMu::solve_local(const MacField& f, MacField& u, Field& p, 
       de.noalias() += Vl_.leftCols(j) * y;
       rn = std::abs(s(j));
       if (rn > target && rep.iterations < opt_.max_iter) {  // restart: the true residual, one solve
-        stored = false;
         apply_minv(de, tu_, tp_);
         defect(tu_, tp_, Walls{}, w);
         res = r - (de + w);
@@ -311,18 +292,9 @@ KrylovReport StokesVarMu::solve_local(const MacField& f, MacField& u, Field& p, 
         ++rep.solves;
       }
     }
-    // X = Z + M^{-1} de: from the stored fields (one cycle, no restart), else by one more solve
+    // X = Z + M^{-1} de
     const std::size_t e = wb + wcells;
-    if (stored) {
-      const Vec acc = Zw_.leftCols(y.size()) * y;
-      const double* z = acc.data();
-      for (std::size_t n = 0; n < wcells; ++n) {
-        u.u[wb + n] += z[n];
-        u.v[wb + n] += z[wcells + n];
-        p[wb + n] += z[2 * wcells + n];
-      }
-      for (std::size_t n = 0; n < wcells + plane; ++n) u.w[wb + n] += z[3 * wcells + n];
-    } else {
+    {
       apply_minv(de, du_, dpi_);
       ++rep.solves;
       for (std::size_t n = wb; n < e; ++n) {

@@ -229,7 +229,7 @@ void StokesWindow::solve_mode0(double s) {
 // One parallel region per solve, as StokesFFT: the window's plane FFTs in chunks of two planes (the
 // same plans whatever thread runs a chunk), the row pairs, the inverse FFTs. A chunk of zero force
 // has a zero transform. The result does not depend on the thread count.
-void StokesWindow::solve(const MacField& f, MacField& u, Field& p) {
+void StokesWindow::solve(const MacField& f, MacField& u, Field& p, int fk0, int fk1) {
   if (!has_window()) throw Error("fluid::StokesWindow: no window set");
   const Grid& g = g_;
   const int nz = g.nz, nw = k1_ - k0_, ny = g.ny, n2 = 2 * nxh_, nkeys = ny / 2 + 1;
@@ -244,12 +244,22 @@ void StokesWindow::solve(const MacField& f, MacField& u, Field& p) {
   const window_modes::Shape S{nw,           nxh_,        k0_ == 0 ? 1 : 0, k1_ == nz ? nw - 1 : nw, k0_ == 0,
                               k1_ == nz,    1 / g.hz,    -mu_ / (g.hz * g.hz), s, dxr_.data(), dxs_.data(),
                               gxr_.data(),  gxs_.data()};
-  auto forward = [&](int m, const double* in, cplx* out) {
+  const bool hint = fk0 < fk1;
+  const int a0 = hint ? std::max(fk0, k0_) - k0_ : 0, a1 = hint ? std::min(fk1, k1_) - k0_ : nw;  // local planes of f
+  // planes j..j+m-1 of a field whose nonzero planes are (local) a0..b-1
+  auto forward = [&](int j, int m, int b, const double* in, cplx* out) {
     if (m <= 0) return;
-    if (all_zero(in, in + std::size_t(m) * pr))
-      std::fill(out, out + std::size_t(m) * ps, cplx(0.0));
-    else
-      fft_.forward(m, in, out);
+    if (!hint) {
+      if (all_zero(in, in + std::size_t(m) * pr))
+        std::fill(out, out + std::size_t(m) * ps, cplx(0.0));
+      else
+        fft_.forward(m, in, out);
+      return;
+    }
+    const int lo = std::clamp(a0, j, j + m), hi = std::clamp(b, lo, j + m);
+    std::fill(out, out + std::size_t(lo - j) * ps, cplx(0.0));
+    if (hi > lo) fft_.forward(hi - lo, in + std::size_t(lo - j) * pr, out + std::size_t(lo - j) * ps);
+    std::fill(out + std::size_t(hi - j) * ps, out + std::size_t(m) * ps, cplx(0.0));
   };
   auto base = [&](CField& x, int my) { return reinterpret_cast<double*>(x.data() + std::size_t(my) * nxh_); };
 #pragma omp parallel num_threads(T)
@@ -262,9 +272,9 @@ void StokesWindow::solve(const MacField& f, MacField& u, Field& p) {
 #pragma omp for schedule(dynamic, 1)
     for (int c = 0; c < nc; ++c) {
       const int j = 2 * c, mf = std::min(2, nw + 1 - j), mc = std::min(2, nw - j);
-      forward(mc, f.u.data() + off + j * pr, su_.data() + j * ps);
-      forward(mc, f.v.data() + off + j * pr, sv_.data() + j * ps);
-      forward(mf, f.w.data() + off + j * pr, sw_.data() + j * ps);  // faces k0..k1
+      forward(j, mc, a1, f.u.data() + off + j * pr, su_.data() + j * ps);
+      forward(j, mc, a1, f.v.data() + off + j * pr, sv_.data() + j * ps);
+      forward(j, mf, a1 + 1, f.w.data() + off + j * pr, sw_.data() + j * ps);  // faces k0..k1
     }
 #pragma omp for schedule(dynamic, 1)
     for (int key = 0; key < nkeys; ++key) {

@@ -40,7 +40,9 @@ public:
   bool has_window() const { return k1_ > k0_; }
   // f must vanish outside the window (u, v: cells outside [k0, k1); w: faces outside [k0, k1]):
   // those values are not read. Writes the window's planes of u (sized to the grid if needed) and p.
-  void solve(const MacField& f, MacField& u, Field& p);
+  // With fk0 < fk1 the caller says more: f vanishes off the cells fk0..fk1-1 (u, v) and the faces
+  // fk0..fk1 (w) of the window; other planes are not read, and no plane is scanned for zeros.
+  void solve(const MacField& f, MacField& u, Field& p, int fk0 = 0, int fk1 = 0);
   // The discrete Couette flow of the walls on the window's planes (u linear in z, v = w = p = 0).
   void couette(const Walls& walls, MacField& u, Field& p) const;
   double setup_seconds() const { return setup_s_; }

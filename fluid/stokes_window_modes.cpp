@@ -45,9 +45,17 @@ CAPSFLOW_INLINE void row_kernel(const Shape& S, const KeyFactors& F, double* wor
                     ld<V>(fl + i) * ld<V>(y2 + i));
     });
   };
+  constexpr int PF = 2;  // prefetch distance in planes (the strided rows escape the hardware prefetcher)
   for (int j = 0; j < nw; ++j) {
     const std::size_t o = j * P;
     double *fu = R.u + o, *fv = R.v + o, *r = R.p + o;
+    if (j + PF < nw)
+      for (int i = i0; i < n2; i += 8) {
+        __builtin_prefetch(fu + PF * P + i, 1);
+        __builtin_prefetch(fv + PF * P + i);
+        __builtin_prefetch(R.w + o + PF * P + i, 1);
+        __builtin_prefetch(r + PF * P + i, 1);
+      }
     const double* em = j > 0 ? fu - P : zero;
     const double* ibj = frow(F.ib, j);
     modes([&](auto tag, int i) CAPSFLOW_LAMBDA_INLINE {

@@ -207,7 +207,7 @@ TEST_CASE("stokes_varmu local defect: solves the full system, agrees with CG, it
       MESSAGE("local defect, field ", field, ", scaling ", int(sc), ": ", rep.iterations, " iterations, ",
               rep.solves, " solves, |E| = ", s.local_faces());
       CHECK(rep.converged);
-      CHECK(rep.solves == rep.iterations + 1);  // the first solve; no final one (stored fields)
+      CHECK(rep.solves == rep.iterations + 2);  // the first solve and the final one (X = Z + M^{-1} de; no restart)
       CHECK(full_residual(g, mu, f, u, p, walls) < 1e-8 * f.max_abs());
       CHECK(max_abs_diff(u, uc) < 1e-8 * uc.max_abs());
       if (field == 1) CHECK(s.local_faces() < g.size(Comp::U));  // the defect is local
