@@ -6,6 +6,8 @@
 #include <cmath>
 #include <mutex>
 
+#include "common/error.hpp"
+
 #include "fluid/fftw_lock.hpp"
 
 namespace capsflow::fluid {
@@ -118,6 +120,77 @@ void PlanePairFFT::forward(int m, const double* in, cplx* out) const {
 
 void PlanePairFFT::backward(int m, cplx* in, double* out) const {
   fftw_execute_dft_c2r(static_cast<fftw_plan>(bwd_[m - 1]), reinterpret_cast<fftw_complex*>(in), out);
+}
+
+PlaneRowsFFT::PlaneRowsFFT(const Grid& g, bool measure)
+    : nx_(g.nx), ny_(g.ny), nxh_(g.nx / 2 + 1), flags_(measure ? FFTW_MEASURE : FFTW_ESTIMATE) {
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  fftw_setup_threads();
+  const int ps = ny_ * nxh_;
+  fftw_complex* c = fftw_alloc_complex(2 * std::size_t(ps));
+  fftw_plan_with_nthreads(1);
+  for (int i = 0; i < 2; ++i) {
+    const fftw_iodim dim{ny_, nxh_, nxh_}, many[2] = {{nxh_, 1, 1}, {i + 1, ps, ps}};
+    yf_[i] = fftw_plan_guru_dft(1, &dim, 2, many, c, c, FFTW_FORWARD, flags_);
+    yb_[i] = fftw_plan_guru_dft(1, &dim, 2, many, c, c, FFTW_BACKWARD, flags_);
+  }
+  fftw_plan_with_nthreads(threads());
+  fftw_free(c);
+}
+
+void PlaneRowsFFT::clear_x() {
+  for (void** p : {&xf_[0], &xf_[1], &xb_[0], &xb_[1]}) {
+    if (*p) fftw_destroy_plan(static_cast<fftw_plan>(*p));
+    *p = nullptr;
+  }
+}
+
+PlaneRowsFFT::~PlaneRowsFFT() {
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  clear_x();
+  for (void* p : {yf_[0], yf_[1], yb_[0], yb_[1]})
+    if (p) fftw_destroy_plan(static_cast<fftw_plan>(p));
+}
+
+void PlaneRowsFFT::set_rows(int in0, int in1, int out0, int out1) {
+  if (ready() && in0 == in0_ && in1 == in1_ && out0 == out0_ && out1 == out1_) return;
+  if (nx_ % 2 != 0 || in0 < 0 || in1 > ny_ || in1 <= in0 || out0 < 0 || out1 > ny_ || out1 <= out0)
+    throw Error("fluid::PlaneRowsFFT: bad rows or odd nx");
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  fftw_setup_threads();
+  clear_x();
+  in0_ = in0, in1_ = in1, out0_ = out0, out1_ = out1;
+  const int pr = nx_ * ny_, ps = ny_ * nxh_;
+  double* r = fftw_alloc_real(2 * std::size_t(pr));
+  fftw_complex* c = fftw_alloc_complex(2 * std::size_t(ps));
+  fftw_plan_with_nthreads(1);
+  for (int i = 0; i < 2; ++i) {
+    const fftw_iodim dim{nx_, 1, 1};
+    const fftw_iodim mf[2] = {{in1 - in0, nx_, nxh_}, {i + 1, pr, ps}}, mb[2] = {{out1 - out0, nxh_, nx_}, {i + 1, ps, pr}};
+    xf_[i] = fftw_plan_guru_dft_r2c(1, &dim, 2, mf, r, c, flags_);
+    xb_[i] = fftw_plan_guru_dft_c2r(1, &dim, 2, mb, c, r, flags_);
+  }
+  fftw_plan_with_nthreads(threads());
+  fftw_free(r);
+  fftw_free(c);
+}
+
+void PlaneRowsFFT::forward(int m, const double* in, cplx* out) const {
+  const std::size_t ps = std::size_t(ny_) * nxh_;
+  for (int k = 0; k < m; ++k) {
+    std::fill(out + k * ps, out + k * ps + std::size_t(in0_) * nxh_, cplx(0.0));
+    std::fill(out + k * ps + std::size_t(in1_) * nxh_, out + (k + 1) * ps, cplx(0.0));
+  }
+  fftw_execute_dft_r2c(static_cast<fftw_plan>(xf_[m - 1]), const_cast<double*>(in) + std::size_t(in0_) * nx_,
+                       reinterpret_cast<fftw_complex*>(out + std::size_t(in0_) * nxh_));
+  auto* o = reinterpret_cast<fftw_complex*>(out);
+  fftw_execute_dft(static_cast<fftw_plan>(yf_[m - 1]), o, o);
+}
+
+void PlaneRowsFFT::backward(int m, cplx* in, double* out) const {
+  auto* c = reinterpret_cast<fftw_complex*>(in);
+  fftw_execute_dft(static_cast<fftw_plan>(yb_[m - 1]), c, c);
+  fftw_execute_dft_c2r(static_cast<fftw_plan>(xb_[m - 1]), c + std::size_t(out0_) * nxh_, out + std::size_t(out0_) * nx_);
 }
 
 bool all_zero(const double* b, const double* e) {

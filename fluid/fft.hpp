@@ -65,6 +65,33 @@ private:
   void* bwd_[2] = {nullptr, nullptr};
 };
 
+// 2D FFTs of one or two planes with the x-transforms restricted to a range of rows (y): forward
+// from the input rows [in0, in1) (the others taken as zero, not read), backward to the output rows
+// [out0, out1) (the others not written); the y-transforms are full. For a field whose support and
+// whose needed values span a fraction of the rows, most of the x-work goes. Plans for the row
+// counts are made by set_rows (not while transforms run); nx must be even (16-byte aligned rows).
+class PlaneRowsFFT {
+public:
+  explicit PlaneRowsFFT(const Grid& g, bool measure = true);
+  ~PlaneRowsFFT();
+  PlaneRowsFFT(const PlaneRowsFFT&) = delete;
+  PlaneRowsFFT& operator=(const PlaneRowsFFT&) = delete;
+  void set_rows(int in0, int in1, int out0, int out1);
+  bool ready() const { return xf_[0] != nullptr; }
+  void forward(int m, const double* in, cplx* out) const;  // m = 1 or 2 planes
+  void backward(int m, cplx* in, double* out) const;       // in destroyed; times nx*ny
+
+private:
+  void clear_x();
+  int nx_, ny_, nxh_;
+  unsigned flags_;
+  int in0_ = 0, in1_ = 0, out0_ = 0, out1_ = 0;
+  void* yf_[2] = {nullptr, nullptr};  // y-transforms (in place), forward and backward
+  void* yb_[2] = {nullptr, nullptr};
+  void* xf_[2] = {nullptr, nullptr};  // x-transforms of the rows
+  void* xb_[2] = {nullptr, nullptr};
+};
+
 // True if every value in [b, e) is zero (NaN counts as non-zero).
 bool all_zero(const double* b, const double* e);
 

@@ -71,6 +71,7 @@ public:
   // (0, 0): the whole box (default). Planes outside the window are left as they were.
   void set_output_window(int k0, int k1);
   bool windowed() const { return windowed_; }
+  bool row_pruned() const { return windowed_ && ey1_ > ey0_; }  // window solves' FFTs on E's rows only
   const KrylovOptions& options() const { return opt_; }
   // Local: the faces of the defect (|E|) and the warm-start state, for checkpoints.
   std::size_t local_faces() const { return E_.size(); }
@@ -97,11 +98,12 @@ private:
   };
   KrylovReport solve_local(const MacField& f, MacField& u, Field& p, const Walls& walls, bool warm);
   void build_local();                                                         // E, s from mu
-  void apply_minv(const Eigen::VectorXd& v, MacField& u, Field& p);           // M^{-1} of v on E
+  // M^{-1} of v on E; unless full, u and p are right only where the defect reads them (E's rows +- 1)
+  void apply_minv(const Eigen::VectorXd& v, MacField& u, Field& p, bool full = false);
   void defect(const MacField& u, const Field& p, const Walls& walls, Eigen::VectorXd& out) const;  // N on E
   void scale_pressure(Field& p) const;                                       // p = s pi
   // A_ref, window or box; src vanishing off the planes [sk0, sk1) (if sk0 < sk1: see StokesWindow::solve)
-  void uniform_solve(const MacField& src, MacField& u, Field& p, const Walls& walls, int sk0 = 0, int sk1 = 0);
+  void uniform_solve(const MacField& src, MacField& u, Field& p, const Walls& walls, int sk0 = 0, int sk1 = 0, bool rows = false);
   void choose_window();
   KrylovReport solve_gmres(const MacField& f, MacField& u, Field& p, const Walls& walls, bool guess);
   KrylovReport solve_cg(const MacField& f, MacField& u, Field& p, const Walls& walls, bool guess);
@@ -136,6 +138,7 @@ private:
   long mu_version_ = 0, couette_version_ = -1;  // the Couette flow's defect, cached per viscosity field
   double couette_walls_[2] = {0, 0}, couette_ref2_ = 0;  // planes where mu may differ from mu_ref (-1: the whole box)
   int out_k0_ = 0, out_k1_ = 0, ek0_ = 0, ek1_ = 0;  // requested window, planes of E
+  int ey0_ = 0, ey1_ = 0;                             // rows (y) of E if they do not wrap (else ey1_ = 0)
   int prev_k0_ = 0, prev_k1_ = 0;                   // planes the previous solution is valid on
   bool windowed_ = false;
   std::unique_ptr<StokesWindow> win_;

@@ -83,10 +83,16 @@ void StokesVarMu::build_local() {
   }
   ek0_ = nz;
   ek1_ = 0;
+  ey0_ = ny;
+  ey1_ = 0;
   for (const Face& e : E_) {
     ek0_ = std::min(ek0_, e.comp == 2 ? e.k - 1 : e.k);
     ek1_ = std::max(ek1_, e.k + 1);
+    ey0_ = std::min(ey0_, e.j);
+    ey1_ = std::max(ey1_, e.j + 1);
   }
+  // the defect reads the rows ey0-1..ey1 (not across the period), and pruning pays if they are few
+  if (ey0_ < 1 || ey1_ + 1 > ny || 4 * (ey1_ - ey0_ + 2) > 3 * ny || nx % 2 != 0) ey0_ = ey1_ = 0;
   choose_window();
 }
 
@@ -117,11 +123,12 @@ void StokesVarMu::choose_window() {
   if (!windowed_) return;
   if (!win_ || win_->viscosity() != beta_ * mu_ref_) win_ = std::make_unique<StokesWindow>(g_, beta_ * mu_ref_);
   win_->set_window(k0, k1);
+  if (ey1_ > ey0_) win_->set_rows(ey0_, ey1_, ey0_ - 1, ey1_ + 1);
 }
 
-void StokesVarMu::uniform_solve(const MacField& src, MacField& u, Field& p, const Walls& walls, int sk0, int sk1) {
+void StokesVarMu::uniform_solve(const MacField& src, MacField& u, Field& p, const Walls& walls, int sk0, int sk1, bool rows) {
   if (!windowed_) return pre_.solve(src, u, p, walls);
-  win_->solve(src, u, p, sk0, sk1);
+  win_->solve(src, u, p, sk0, sk1, rows);
   if (walls.u_bottom != 0 || walls.u_top != 0) {  // + the Couette flow of the walls (exact for f = 0)
     const std::size_t plane = g_.plane();
     for (int k = win_->k0(); k < win_->k1(); ++k) {
@@ -136,9 +143,10 @@ void StokesVarMu::scale_pressure(Field& p) const {
 }
 
 // (u, p) = M^{-1} (v on E, 0): one uniform solve with homogeneous walls.
-void StokesVarMu::apply_minv(const Eigen::VectorXd& v, MacField& u, Field& p) {
+void StokesVarMu::apply_minv(const Eigen::VectorXd& v, MacField& u, Field& p, bool full) {
   for (std::size_t q = 0; q < E_.size(); ++q) src_[E_[q].comp][E_[q].n] = v[Eigen::Index(q)] / E_[q].sf;
-  uniform_solve(src_, u, p, Walls{}, ek0_, ek1_);  // the source lives on E: cells ek0..ek1-1, faces up to ek1
+  // the source lives on E: cells ek0..ek1-1, faces up to ek1, rows ey0..ey1-1; the defect reads ey0-1..ey1
+  uniform_solve(src_, u, p, Walls{}, ek0_, ek1_, !full && ey1_ > ey0_);
   for (const Face& e : E_) src_[e.comp][e.n] = 0.0;
   scale_pressure(p);
 }
@@ -295,7 +303,7 @@ KrylovReport StokesVarMu::solve_local(const MacField& f, MacField& u, Field& p, 
     // X = Z + M^{-1} de
     const std::size_t e = wb + wcells;
     {
-      apply_minv(de, du_, dpi_);
+      apply_minv(de, du_, dpi_, true);
       ++rep.solves;
       for (std::size_t n = wb; n < e; ++n) {
         u.u[n] += du_.u[n];

@@ -50,7 +50,7 @@ void thomas_apply(int n, double c1, const double* tw, const double* tib, T* x, s
 }  // namespace
 
 StokesWindow::StokesWindow(const Grid& g, double mu, bool measure)
-    : g_(g), mu_(mu), nxh_(g.nx / 2 + 1), fft_(g, measure) {
+    : g_(g), mu_(mu), nxh_(g.nx / 2 + 1), fft_(g, measure), rows_(g, measure) {
   if (!(mu > 0)) throw Error("fluid::StokesWindow: viscosity must be positive");
   if (g.nz < 2) throw Error("fluid::StokesWindow: nz must be at least 2");
   for (int m = 0; m < nxh_; ++m) {
@@ -229,8 +229,9 @@ void StokesWindow::solve_mode0(double s) {
 // One parallel region per solve, as StokesFFT: the window's plane FFTs in chunks of two planes (the
 // same plans whatever thread runs a chunk), the row pairs, the inverse FFTs. A chunk of zero force
 // has a zero transform. The result does not depend on the thread count.
-void StokesWindow::solve(const MacField& f, MacField& u, Field& p, int fk0, int fk1) {
+void StokesWindow::solve(const MacField& f, MacField& u, Field& p, int fk0, int fk1, bool rows) {
   if (!has_window()) throw Error("fluid::StokesWindow: no window set");
+  if (rows && !rows_.ready()) throw Error("fluid::StokesWindow: solve on rows before set_rows");
   const Grid& g = g_;
   const int nz = g.nz, nw = k1_ - k0_, ny = g.ny, n2 = 2 * nxh_, nkeys = ny / 2 + 1;
   const std::size_t pr = g.plane(), ps = fft_.spectral_plane(), off = std::size_t(k0_) * pr;
@@ -252,13 +253,18 @@ void StokesWindow::solve(const MacField& f, MacField& u, Field& p, int fk0, int 
     if (!hint) {
       if (all_zero(in, in + std::size_t(m) * pr))
         std::fill(out, out + std::size_t(m) * ps, cplx(0.0));
+      else if (rows)
+        rows_.forward(m, in, out);
       else
         fft_.forward(m, in, out);
       return;
     }
     const int lo = std::clamp(a0, j, j + m), hi = std::clamp(b, lo, j + m);
     std::fill(out, out + std::size_t(lo - j) * ps, cplx(0.0));
-    if (hi > lo) fft_.forward(hi - lo, in + std::size_t(lo - j) * pr, out + std::size_t(lo - j) * ps);
+    if (hi > lo && rows)
+      rows_.forward(hi - lo, in + std::size_t(lo - j) * pr, out + std::size_t(lo - j) * ps);
+    else if (hi > lo)
+      fft_.forward(hi - lo, in + std::size_t(lo - j) * pr, out + std::size_t(lo - j) * ps);
     std::fill(out + std::size_t(hi - j) * ps, out + std::size_t(m) * ps, cplx(0.0));
   };
   auto base = [&](CField& x, int my) { return reinterpret_cast<double*>(x.data() + std::size_t(my) * nxh_); };
@@ -289,12 +295,17 @@ void StokesWindow::solve(const MacField& f, MacField& u, Field& p, int fk0, int 
 #pragma omp for schedule(dynamic, 1)
     for (int c = 0; c < nc; ++c) {
       const int j = 2 * c, mf = std::min(2, nw + 1 - j), mc = std::min(2, nw - j);
-      if (mc > 0) {
-        fft_.backward(mc, su_.data() + j * ps, u.u.data() + off + j * pr);
-        fft_.backward(mc, sv_.data() + j * ps, u.v.data() + off + j * pr);
-        fft_.backward(mc, sp_.data() + j * ps, p.data() + off + j * pr);
-      }
-      fft_.backward(mf, sw_.data() + j * ps, u.w.data() + off + j * pr);
+      auto backward = [&](int m, cplx* in, double* out) {
+        if (m <= 0) return;
+        if (rows)
+          rows_.backward(m, in, out);
+        else
+          fft_.backward(m, in, out);
+      };
+      backward(mc, su_.data() + j * ps, u.u.data() + off + j * pr);
+      backward(mc, sv_.data() + j * ps, u.v.data() + off + j * pr);
+      backward(mc, sp_.data() + j * ps, p.data() + off + j * pr);
+      backward(mf, sw_.data() + j * ps, u.w.data() + off + j * pr);
     }
   }
   if (k0_ == 0) std::fill(u.w.begin(), u.w.begin() + std::ptrdiff_t(pr), 0.0);

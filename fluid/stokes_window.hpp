@@ -42,7 +42,11 @@ public:
   // those values are not read. Writes the window's planes of u (sized to the grid if needed) and p.
   // With fk0 < fk1 the caller says more: f vanishes off the cells fk0..fk1-1 (u, v) and the faces
   // fk0..fk1 (w) of the window; other planes are not read, and no plane is scanned for zeros.
-  void solve(const MacField& f, MacField& u, Field& p, int fk0 = 0, int fk1 = 0);
+  // With rows (after set_rows) f is read on the rows in0..in1-1 only (it must vanish on the others)
+  // and u, p are written on the rows out0..out1-1 only (the others are left as they were).
+  void solve(const MacField& f, MacField& u, Field& p, int fk0 = 0, int fk1 = 0, bool rows = false);
+  // Rows (y) for solve(..., rows = true); makes FFT plans if they changed. nx must be even.
+  void set_rows(int in0, int in1, int out0, int out1) { rows_.set_rows(in0, in1, out0, out1); }
   // The discrete Couette flow of the walls on the window's planes (u linear in z, v = w = p = 0).
   void couette(const Walls& walls, MacField& u, Field& p) const;
   double setup_seconds() const { return setup_s_; }
@@ -59,6 +63,7 @@ private:
   double mu_;
   int k0_ = 0, k1_ = 0, nxh_;
   PlanePairFFT fft_;
+  PlaneRowsFFT rows_;
   std::vector<window_modes::KeyFactors> keys_;  // one per row pair (my, ny - my), my = 0..ny/2
   std::vector<double> m0w_, m0ib_;              // mode (0, 0): condensed Tc for the mean u, v
   std::vector<double> b0_, b1_, b2_;            // bands of Dz^T Lc Dz (stokes_modes.hpp)

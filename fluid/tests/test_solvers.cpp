@@ -305,3 +305,34 @@ TEST_CASE("profile: a time step counts once in the fluid phase (the solve inside
   capsflow::profile::reset();
   CHECK(capsflow::profile::totals().calls[capsflow::profile::kFluid] == 0);
 }
+
+TEST_CASE("stokes_varmu local defect, window solves on E's rows: the same solution as on the whole box") {
+  const Grid g(32, 32, 24, 1, 1, 1.5);
+  const Walls walls = Walls::shear(1.0, g);
+  const Field mu = ball_viscosity(g, 5.0);
+  MacField f(g);
+  for (int k = 8; k < 16; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const std::size_t n = g.idx(i, j, k);
+        f.u[n] = std::sin(2 * M_PI * i / g.nx) * std::cos(2 * M_PI * j / g.ny);
+        f.w[n] = std::cos(2 * M_PI * i / g.nx);
+      }
+  KrylovOptions ko;
+  ko.tol = 1e-11;
+  StokesVarMu whole(g, 0.0, 1.0, ko, false), win(g, 0.0, 1.0, ko, false);
+  whole.set_viscosity(mu);
+  win.set_output_window(8, 16);
+  win.set_viscosity(mu);
+  REQUIRE(win.windowed());
+  REQUIRE(win.row_pruned());
+  MacField u1, u2;
+  Field p1, p2;
+  const KrylovReport r1 = whole.solve(f, u1, p1, walls), r2 = win.solve(f, u2, p2, walls);
+  CHECK(r1.iterations == r2.iterations);
+  double du = 0;
+  for (int c = 0; c < 3; ++c)
+    for (int k = 8; k < 16; ++k)
+      for (std::size_t n = 0; n < g.plane(); ++n) du = std::max(du, std::abs(u1[c][k * g.plane() + n] - u2[c][k * g.plane() + n]));
+  CHECK(du < 1e-9 * u1.max_abs());
+}
