@@ -118,11 +118,13 @@ void StokesVarMu::choose_window() {
   }
   k0 = std::max(0, k0);
   k1 = std::min(nz, k1);
-  if (windowed_ && win_->k0() <= k0 && win_->k1() >= k1 && win_->viscosity() == beta_ * mu_ref_) return;
-  windowed_ = k1 - k0 <= (3 * nz) / 5;  // a window of most of the box gains nothing
-  if (!windowed_) return;
-  if (!win_ || win_->viscosity() != beta_ * mu_ref_) win_ = std::make_unique<StokesWindow>(g_, beta_ * mu_ref_);
-  win_->set_window(k0, k1);
+  if (!(windowed_ && win_->k0() <= k0 && win_->k1() >= k1 && win_->viscosity() == beta_ * mu_ref_)) {
+    windowed_ = k1 - k0 <= (3 * nz) / 5;  // a window of most of the box gains nothing
+    if (!windowed_) return;
+    if (!win_ || win_->viscosity() != beta_ * mu_ref_) win_ = std::make_unique<StokesWindow>(g_, beta_ * mu_ref_);
+    win_->set_window(k0, k1);
+  }
+  // E's rows for the iterations' solves (E may have moved while the window holds): plans only if changed
   if (ey1_ > ey0_) win_->set_rows(ey0_, ey1_, ey0_ - 1, ey1_ + 1);
 }
 

@@ -326,13 +326,25 @@ TEST_CASE("stokes_varmu local defect, window solves on E's rows: the same soluti
   win.set_viscosity(mu);
   REQUIRE(win.windowed());
   REQUIRE(win.row_pruned());
-  MacField u1, u2;
-  Field p1, p2;
-  const KrylovReport r1 = whole.solve(f, u1, p1, walls), r2 = win.solve(f, u2, p2, walls);
-  CHECK(r1.iterations == r2.iterations);
-  double du = 0;
-  for (int c = 0; c < 3; ++c)
-    for (int k = 8; k < 16; ++k)
-      for (std::size_t n = 0; n < g.plane(); ++n) du = std::max(du, std::abs(u1[c][k * g.plane() + n] - u2[c][k * g.plane() + n]));
-  CHECK(du < 1e-9 * u1.max_abs());
+  for (int shift = 0; shift < 2; ++shift) {  // then the ball moved in y only: the window holds, E's rows change
+    CAPTURE(shift);
+    if (shift) {
+      Field mu2(g.cells());
+      for (int k = 0; k < g.nz; ++k)
+        for (int j = 0; j < g.ny; ++j)
+          for (int i = 0; i < g.nx; ++i) mu2[g.idx(i, j, k)] = mu[g.idx(i, (j + g.ny - 4) % g.ny, k)];
+      whole.set_viscosity(mu2);
+      win.set_viscosity(mu2);
+      REQUIRE(win.row_pruned());
+    }
+    MacField u1, u2;
+    Field p1, p2;
+    const KrylovReport r1 = whole.solve(f, u1, p1, walls), r2 = win.solve(f, u2, p2, walls);
+    CHECK(r1.iterations == r2.iterations);
+    double du = 0;
+    for (int c = 0; c < 3; ++c)
+      for (int k = 8; k < 16; ++k)
+        for (std::size_t n = 0; n < g.plane(); ++n) du = std::max(du, std::abs(u1[c][k * g.plane() + n] - u2[c][k * g.plane() + n]));
+    CHECK(du < 1e-9 * u1.max_abs());
+  }
 }
