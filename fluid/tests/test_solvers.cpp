@@ -207,7 +207,7 @@ TEST_CASE("stokes_varmu local defect: solves the full system, agrees with CG, it
       MESSAGE("local defect, field ", field, ", scaling ", int(sc), ": ", rep.iterations, " iterations, ",
               rep.solves, " solves, |E| = ", s.local_faces());
       CHECK(rep.converged);
-      CHECK(rep.solves == rep.iterations + 1);  // the first solve; no final one (stored fields)
+      CHECK(rep.solves == rep.iterations + 2);  // the first solve and the final one (X = Z + M^{-1} de; no restart)
       CHECK(full_residual(g, mu, f, u, p, walls) < 1e-8 * f.max_abs());
       CHECK(max_abs_diff(u, uc) < 1e-8 * uc.max_abs());
       if (field == 1) CHECK(s.local_faces() < g.size(Comp::U));  // the defect is local
@@ -304,4 +304,47 @@ TEST_CASE("profile: a time step counts once in the fluid phase (the solve inside
   CHECK(tot.calls[capsflow::profile::kIO] == 0);
   capsflow::profile::reset();
   CHECK(capsflow::profile::totals().calls[capsflow::profile::kFluid] == 0);
+}
+
+TEST_CASE("stokes_varmu local defect, window solves on E's rows: the same solution as on the whole box") {
+  const Grid g(32, 32, 24, 1, 1, 1.5);
+  const Walls walls = Walls::shear(1.0, g);
+  const Field mu = ball_viscosity(g, 5.0);
+  MacField f(g);
+  for (int k = 8; k < 16; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const std::size_t n = g.idx(i, j, k);
+        f.u[n] = std::sin(2 * M_PI * i / g.nx) * std::cos(2 * M_PI * j / g.ny);
+        f.w[n] = std::cos(2 * M_PI * i / g.nx);
+      }
+  KrylovOptions ko;
+  ko.tol = 1e-11;
+  StokesVarMu whole(g, 0.0, 1.0, ko, false), win(g, 0.0, 1.0, ko, false);
+  whole.set_viscosity(mu);
+  win.set_output_window(8, 16);
+  win.set_viscosity(mu);
+  REQUIRE(win.windowed());
+  REQUIRE(win.row_pruned());
+  for (int shift = 0; shift < 2; ++shift) {  // then the ball moved in y only: the window holds, E's rows change
+    CAPTURE(shift);
+    if (shift) {
+      Field mu2(g.cells());
+      for (int k = 0; k < g.nz; ++k)
+        for (int j = 0; j < g.ny; ++j)
+          for (int i = 0; i < g.nx; ++i) mu2[g.idx(i, j, k)] = mu[g.idx(i, (j + g.ny - 4) % g.ny, k)];
+      whole.set_viscosity(mu2);
+      win.set_viscosity(mu2);
+      REQUIRE(win.row_pruned());
+    }
+    MacField u1, u2;
+    Field p1, p2;
+    const KrylovReport r1 = whole.solve(f, u1, p1, walls), r2 = win.solve(f, u2, p2, walls);
+    CHECK(r1.iterations == r2.iterations);
+    double du = 0;
+    for (int c = 0; c < 3; ++c)
+      for (int k = 8; k < 16; ++k)
+        for (std::size_t n = 0; n < g.plane(); ++n) du = std::max(du, std::abs(u1[c][k * g.plane() + n] - u2[c][k * g.plane() + n]));
+    CHECK(du < 1e-9 * u1.max_abs());
+  }
 }

@@ -2,6 +2,7 @@
 // coupled banded LU (StokesBanded), Couette exact.
 #include <doctest/doctest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 
@@ -201,4 +202,71 @@ TEST_CASE("stokes_fft: bitwise the same solution on 1 and 2 threads") {
   set_threads(saved);
   for (int c = 0; c < 3; ++c) CHECK(u[0][c] == u[1][c]);
   CHECK(p[0] == p[1]);
+}
+
+TEST_CASE("stokes window: bitwise the same solution on 1 and 2 threads and with the baseline kernels") {
+  const Grid g(12, 10, 14, 1.0, 0.9, 1.2);  // 7 modes per row: the one-mode tail too
+  for (const auto& w : {std::array<int, 2>{3, 8}, std::array<int, 2>{0, 6}, std::array<int, 2>{9, 14}}) {
+    CAPTURE(w[0]);
+    CAPTURE(w[1]);
+    MacField f = random_force(g, 11);
+    const std::size_t pl = g.plane();
+    for (int c = 0; c < 3; ++c)  // the window's force only
+      for (std::size_t n = 0; n < f[c].size(); ++n) {
+        const int k = int(n / pl);
+        if (k < w[0] || k > (c == 2 ? w[1] : w[1] - 1)) f[c][n] = 0.0;
+      }
+    MacField u[3];
+    Field p[3];
+    const int saved = threads();
+    for (int r = 0; r < 3; ++r) {
+      set_threads(r == 1 ? 2 : 1);
+      modes::use_baseline_kernels(r == 2);
+      StokesWindow s(g, 0.8, false);
+      s.set_window(w[0], w[1]);
+      s.solve(f, u[r], p[r]);
+    }
+    set_threads(saved);
+    modes::use_baseline_kernels(false);
+    for (int r = 1; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) CHECK(u[0][c] == u[r][c]);
+      CHECK(p[0] == p[r]);
+    }
+  }
+}
+
+TEST_CASE("stokes window on rows: a force on a band of rows gives the full solve's solution on the output rows") {
+  const Grid g(12, 16, 20, 1.3, 1.1, 2.0);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1, 1);
+  StokesFFT full(g, 0.0, 0.7, false);
+  StokesWindow win(g, 0.7, false);
+  const int k0 = 5, k1 = 13, in0 = 4, in1 = 9, out0 = 3, out1 = 11;
+  win.set_window(k0, k1);
+  win.set_rows(in0, in1, out0, out1);
+  MacField f(g);
+  for (int c = 0; c < 3; ++c)
+    for (int k = (c == 2 ? std::max(k0, 1) : k0); k < (c == 2 ? k1 + 1 : k1); ++k)
+      for (int j = in0; j < in1; ++j)
+        for (int i = 0; i < g.nx; ++i) f[c][g.idx(i, j, k)] = U(rng);
+  MacField uf, uw(g);
+  Field pf, pw(g.cells(), 123.0);
+  full.solve(f, uf, pf);
+  for (int hint = 0; hint < 2; ++hint) {  // without and with the force's planes named
+    CAPTURE(hint);
+    std::fill(pw.begin(), pw.end(), 123.0);
+    win.solve(f, uw, pw, hint ? k0 : 0, hint ? k1 : 0, true);
+    double du = 0, dp = 0;
+    for (int c = 0; c < 3; ++c)
+      for (int k = k0; k < (c == 2 ? k1 + 1 : k1); ++k)
+        for (int j = out0; j < out1; ++j)
+          for (int i = 0; i < g.nx; ++i) du = std::max(du, std::abs(uw[c][g.idx(i, j, k)] - uf[c][g.idx(i, j, k)]));
+    for (int k = k0; k < k1; ++k)
+      for (int j = out0; j < out1; ++j)
+        for (int i = 0; i < g.nx; ++i) dp = std::max(dp, std::abs(pw[g.idx(i, j, k)] - pf[g.idx(i, j, k)]));
+    CHECK(du < 1e-12 * uf.max_abs());
+    CHECK(dp < 1e-12 * max_abs(pf));
+    CHECK(pw[g.idx(0, out1, k0)] == 123.0);  // rows outside the output rows are not written
+    CHECK(pw[g.idx(0, out0 - 1, k0)] == 123.0);
+  }
 }
