@@ -12,6 +12,7 @@ set(COUPLING_SOURCES
   ib_system.cpp
   gmres.cpp
   integrators.cpp
+  local_mobility.cpp
   scene.cpp
   capsule_run.cpp
   volume_correction.cpp
@@ -34,6 +35,7 @@ set(COUPLING_HEADERS
   ib_system.hpp
   gmres.hpp
   integrators.hpp
+  local_mobility.hpp
   scene.hpp
   capsule_run.hpp
   volume_correction.hpp
@@ -57,8 +59,11 @@ set(COUPLING_UNIT_TESTS
   tests/test_volume_correction.cpp
   tests/test_run_checks.cpp
   tests/test_subdivision_structure.cpp
+  tests/test_local_mobility.cpp
 )
 capsflow_add_tests(coupling_unit LABEL unit SOURCES ${COUPLING_UNIT_TESTS} DEPS capsflow::coupling)
 
 capsflow_add_tests(coupling_runs LABEL verification TIMEOUT 600
   SOURCES tests/test_capsule_run.cpp DEPS capsflow::coupling)
+capsflow_add_tests(coupling_spectrum LABEL verification TIMEOUT 600
+  SOURCES tests/test_mobility_spectrum.cpp DEPS capsflow::coupling)

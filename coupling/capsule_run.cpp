@@ -129,7 +129,9 @@ void restore_timeseries(const fs::path& file, const std::vector<std::string>& ro
 // the time integrator's own error; the implicit update differentiates them (finite differences).
 double viscous_tolerance(const Scene& s) {
   if (s.viscous_tol > 0) return s.viscous_tol;
-  if (s.integrator == "jfnk" || s.integrator == "preconditioned") return 1e-9;
+  if (s.integrator == "jfnk" || s.integrator == "preconditioned" || s.integrator == "jfnk_local" ||
+      s.integrator == "jfnk_exact")
+    return 1e-9;
   return s.adaptive ? 1e-2 * s.tolerance : 1e-6;
 }
 

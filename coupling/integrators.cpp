@@ -1,6 +1,7 @@
 #include "coupling/integrators.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include <Eigen/CholmodSupport>
 
@@ -8,6 +9,7 @@
 #include <Eigen/UmfPackSupport>
 
 #include "common/error.hpp"
+#include "coupling/local_mobility.hpp"
 
 namespace capsflow::coupling {
 
@@ -22,7 +24,12 @@ IntegratorKind parse_integrator(const std::string& s) {
   if (s == "rk2") return IntegratorKind::RK2;
   if (s == "jfnk") return IntegratorKind::JFNK;
   if (s == "preconditioned") return IntegratorKind::Preconditioned;
-  throw Error("integrator: expected euler, rk2, jfnk or preconditioned, got '" + s + "'");
+  if (s == "jfnk_local") return IntegratorKind::JFNKLocal;
+  if (s == "rosenbrock") return IntegratorKind::Rosenbrock;
+  if (s == "rosenbrock_exact") return IntegratorKind::RosenbrockExact;
+  if (s == "jfnk_exact") return IntegratorKind::JFNKExact;
+  throw Error("integrator: expected euler, rk2, jfnk, preconditioned, jfnk_local, rosenbrock, rosenbrock_exact or jfnk_exact, got '" +
+              s + "'");
 }
 
 std::string to_string(IntegratorKind k) {
@@ -30,6 +37,10 @@ std::string to_string(IntegratorKind k) {
     case IntegratorKind::Euler: return "euler";
     case IntegratorKind::RK2: return "rk2";
     case IntegratorKind::JFNK: return "jfnk";
+    case IntegratorKind::JFNKLocal: return "jfnk_local";
+    case IntegratorKind::Rosenbrock: return "rosenbrock";
+    case IntegratorKind::RosenbrockExact: return "rosenbrock_exact";
+    case IntegratorKind::JFNKExact: return "jfnk_exact";
     default: return "preconditioned";
   }
 }
@@ -39,7 +50,98 @@ struct Integrator::Precond {
   Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
   bool analysed = false, use_lu = false, ready = false;
   Eigen::SparseMatrix<double> P;
+  Eigen::SparseMatrix<double> W;  // I + a c B K (jfnk_local, rosenbrock)
+  Eigen::UmfPackLU<Eigen::SparseMatrix<double>> wlu;
+  Eigen::PartialPivLU<Eigen::MatrixXd> wdense;  // rosenbrock_exact
+  bool dense = false;
 };
+
+namespace {
+constexpr double kGamma = 1.0 + 0.70710678118654752440;  // ROS2, L-stable
+}
+
+double Integrator::local_factor(double dt) const { return rosenbrock_kind() ? kGamma * dt : 0.5 * dt; }
+
+void Integrator::build_local(const Points& X, double a) {
+  const Eigen::SparseMatrix<double>* K = sys_.body().stiffness(X);
+  if (!K) throw Error("the " + to_string(opt_.kind) + " integrator needs the structure's stiffness");
+  if (exact_kind()) {
+    const int n = static_cast<int>(K->rows());
+    if (n > 3 * 1000) throw Error(to_string(opt_.kind) + " is a diagnostic for meshes of at most 1000 markers (dense mobility)");
+    Eigen::MatrixXd M(n, n);
+    Points F = Points::Zero(n / 3, 3), U;
+    for (int j = 0; j < n; ++j) {  // column j: the velocities due to a unit force on dof j
+      F.data()[j] = 1.0;
+      sys_.mobility_apply(X, F, U);
+      F.data()[j] = 0.0;
+      M.col(j) = flat(U);
+    }
+    m0_ = 1.0;
+    std::fprintf(stderr, "%s: dense mobility assembled (%d fluid solves)\n", to_string(opt_.kind).c_str(), n);
+    const Eigen::MatrixXd W = Eigen::MatrixXd::Identity(n, n) + a * (M * (*K));
+    pc_->wdense.compute(W);
+    pc_->dense = pc_->ready = true;
+    steps_since_refresh_ = 0;
+    x_factor_ = X;
+    return;
+  }
+  const Stencil st(sys_.flow().grid(), X, "marker", sys_.kernel());
+  const Eigen::SparseMatrix<double> B = kernel_overlap(st);
+  if (m0_ == 0) {
+    // c = w.Mw / w.Bw on the force pattern w = K v of the stiffest mode v of B K (power iteration):
+    // the local model is exact on the mode that limits an explicit step (one fluid solve)
+    Vec v(K->rows());
+    for (int i = 0; i < v.size(); ++i) v[i] = std::sin(0.7 * i + 0.3);
+    for (int it = 0; it < 40; ++it) v = (B * (*K * v)).normalized();
+    const Vec w = *K * v;
+    Points F = Eigen::Map<const Points>(w.data(), w.size() / 3, 3), U;
+    sys_.mobility_apply(X, F, U);
+    m0_ = flat(U).dot(w) / w.dot(B * w);
+    if (!(m0_ > 0) || !std::isfinite(m0_)) throw Error("local mobility: fit failed (c = " + std::to_string(m0_) + ")");
+  }
+  Eigen::SparseMatrix<double>& W = pc_->W;
+  W = (a * m0_) * (B * (*K));
+  W.makeCompressed();
+  Eigen::SparseMatrix<double> I(W.rows(), W.cols());
+  I.setIdentity();
+  W += I;
+  pc_->wlu.compute(W);
+  if (pc_->wlu.info() != Eigen::Success) throw Error("local preconditioner: UMFPACK factorisation failed");
+  pc_->ready = true;
+  steps_since_refresh_ = 0;
+  x_factor_ = X;
+}
+
+Vec Integrator::local_solve(const Vec& r) const { return pc_->dense ? Vec(pc_->wdense.solve(r)) : Vec(pc_->wlu.solve(r)); }
+const Eigen::SparseMatrix<double>& Integrator::local_matrix() const { return pc_->W; }
+
+StepReport Integrator::rosenbrock_step(Points& x, double dt) {
+  StepReport rep;
+  const long s0 = sys_.fluid_solves();
+  if (!pc_->ready || std::abs(dt - last_dt_) > 1e-6 * dt || steps_since_refresh_ >= opt_.refresh_every) {
+    build_local(x, local_factor(dt));
+    last_dt_ = dt;
+    rep.refactorised = true;
+  }
+  ++steps_since_refresh_;
+  Points U;
+  sys_.marker_velocity(x, dt, U);
+  const Vec k1 = local_solve(flat(U));
+  Points x1 = x;
+  flat(x1) += dt * k1;
+  sys_.marker_velocity(x1, dt, U);
+  const Vec k2 = local_solve(flat(U) - 2.0 * k1);
+  rep.fluid_solves = sys_.fluid_solves() - s0;
+  if (!k1.allFinite() || !k2.allFinite()) {
+    rep.converged = false;
+    rep.message = "non-finite stage values: the Rosenbrock step went unstable (reduce dt)";
+    pc_->ready = false;
+    return rep;
+  }
+  rep.error = 0.5 * dt * (k1 + k2).lpNorm<Eigen::Infinity>();  // against x^n + dt k1
+  flat(x) += dt * (1.5 * k1 + 0.5 * k2);
+  return rep;
+}
 
 Integrator::Integrator(IBSystem& sys, const IntegratorOptions& opt) : sys_(sys), opt_(opt), pc_(std::make_unique<Precond>()) {
   shell::configure_cholmod(pc_->llt.cholmod());
@@ -49,6 +151,7 @@ Integrator::~Integrator() = default;
 StepReport Integrator::step(Points& x, const Points& x_prev, double dt) {
   if (!(dt > 0) || !std::isfinite(dt)) throw Error("time step must be positive, got " + std::to_string(dt));
   if (opt_.kind == IntegratorKind::Euler || opt_.kind == IntegratorKind::RK2) return explicit_step(x, dt);
+  if (rosenbrock_kind()) return rosenbrock_step(x, dt);
   return implicit_step(x, x_prev, dt);
 }
 
@@ -74,6 +177,11 @@ StepReport Integrator::explicit_step(Points& x, double dt) {
 }
 
 void Integrator::refactorise(const Points& xmid, double dt) {
+  if (local_kind()) {
+    build_local(xmid, local_factor(dt));
+    last_dt_ = dt;
+    return;
+  }
   const Eigen::SparseMatrix<double>* K = sys_.body().stiffness(xmid);
   if (!K) throw Error("the preconditioned integrator needs the structure's stiffness");
   if (m0_ == 0) {
@@ -123,7 +231,7 @@ void Integrator::restore(const State& s) {
   last_krylov_per_newton_ = s.last_krylov_per_newton;
   base_krylov_per_newton_ = s.base_krylov_per_newton;
   pc_->ready = false;
-  if (s.has_factor && opt_.kind == IntegratorKind::Preconditioned) refactorise(s.x_factor, s.last_dt);
+  if (s.has_factor && (opt_.kind == IntegratorKind::Preconditioned || local_kind())) refactorise(s.x_factor, s.last_dt);
   steps_since_refresh_ = s.steps_since_refresh;
   last_dt_ = s.last_dt;
 }
@@ -138,7 +246,8 @@ StepReport Integrator::implicit_step(Points& x, const Points& x_prev, double dt)
     sys_.marker_velocity(0.5 * (xn + y), dt, U);
     out = y - xn - dt * U;
   };
-  const bool pre = opt_.kind == IntegratorKind::Preconditioned;
+  const bool pre = opt_.kind == IntegratorKind::Preconditioned || opt_.kind == IntegratorKind::JFNKLocal ||
+                   opt_.kind == IntegratorKind::JFNKExact;
   if (pre) {
     const bool degraded = base_krylov_per_newton_ > 0 && last_krylov_per_newton_ > 3 * base_krylov_per_newton_ + 2;
     if (!pc_->ready || std::abs(dt - last_dt_) > 1e-6 * dt || steps_since_refresh_ >= opt_.refresh_every || degraded) {
@@ -180,7 +289,10 @@ StepReport Integrator::implicit_step(Points& x, const Points& x_prev, double dt)
     };
     LinearMap M;
     if (pre) {
-      M = [&](const Vec& r, Vec& z) { z = pc_->use_lu ? Vec(pc_->lu.solve(r)) : Vec(pc_->llt.solve(r)); };
+      if (opt_.kind != IntegratorKind::Preconditioned)
+        M = [&](const Vec& r, Vec& z) { z = local_solve(r); };
+      else
+        M = [&](const Vec& r, Vec& z) { z = pc_->use_lu ? Vec(pc_->lu.solve(r)) : Vec(pc_->llt.solve(r)); };
     }
     GmresOptions go;
     go.rtol = opt_.krylov_rtol;

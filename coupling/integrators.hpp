@@ -8,6 +8,19 @@
 //                 the shell's consistent tangent and m0 the measured self-mobility of a marker (a local
 //                 approximation of the fluid's mobility); P factorised by CHOLMOD (UMFPACK if not SPD)
 //                 and reused over steps while it works; inexact Newton (Krylov tolerance eta).
+//  JFNK local     the same update, right-preconditioned by P = I + (dt/2) c B K(x_mid) with B = J S the
+//                 kernels' overlap (local_mobility.hpp: a sparse mobility with the null space of the
+//                 spreading, so modes below the grid scale are not damped), c fitted on the stiffest
+//                 mode of B K with one fluid solve; P factorised by UMFPACK, refreshed as above.
+//  Rosenbrock     the linearly implicit ROS2 W-method (Verwer, Spee, Blom & Hundsdorfer 1999), second
+//                 order for any matrix W, L-stable when W is exact; here W = I + gamma dt c B K,
+//                 gamma = 1 + 1/sqrt(2):  W k1 = U(x^n),  W k2 = U(x^n + dt k1) - 2 k1,
+//                 x^{n+1} = x^n + dt (3/2 k1 + 1/2 k2); 2 fluid solves per step, no Newton, no Krylov.
+//  Rosenbrock exact  a diagnostic (small meshes only): the same step with the exact IB mobility in W,
+//                 W = I + gamma dt M K, M assembled column by column (3N fluid solves per refresh, counted)
+//                 and factorised dense: what the W-method gives when the mobility model is exact.
+//  JFNK exact     a diagnostic likewise: the implicit midpoint preconditioned by P = I + (dt/2) M K with
+//                 the exact M (the fewest Krylov iterations a mobility-times-tangent preconditioner can give).
 // Each evaluation of U is one fluid solve; the reports count them.
 #include <memory>
 #include <string>
@@ -17,8 +30,9 @@
 
 namespace capsflow::coupling {
 
-enum class IntegratorKind { Euler, RK2, JFNK, Preconditioned };
-IntegratorKind parse_integrator(const std::string& s);  // euler | rk2 | jfnk | preconditioned
+enum class IntegratorKind { Euler, RK2, JFNK, Preconditioned, JFNKLocal, Rosenbrock, RosenbrockExact, JFNKExact };
+// euler | rk2 | jfnk | preconditioned | jfnk_local | rosenbrock | rosenbrock_exact | jfnk_exact
+IntegratorKind parse_integrator(const std::string& s);
 std::string to_string(IntegratorKind k);
 
 struct IntegratorOptions {
@@ -40,6 +54,7 @@ struct StepReport {
   // Local error estimate for adaptive steps (a length, units of a), < 0 if none:
   //   rk2  |x_rk2 - x_euler|_inf (the embedded Euler step, O(dt^2))
   //   jfnk |x^{n+1} - x^(0)|_inf (predictor 2x^n - x^{n-1} against the converged step, O(dt^2))
+  //   rosenbrock |x_ros2 - x_lin.impl.Euler|_inf = dt |k1 + k2|_inf / 2 (O(dt^2))
   double error = -1;
   std::string message;
 };
@@ -52,7 +67,12 @@ public:
   // report says so and x is left at x^n.
   StepReport step(Points& x, const Points& x_prev, double dt);
   const IntegratorOptions& options() const { return opt_; }
-  double self_mobility() const { return m0_; }
+  double self_mobility() const { return m0_; }  // m0 (preconditioned) or c (jfnk_local, rosenbrock)
+  // The local operator W = I + a c B K at X (jfnk_local, rosenbrock; c fitted at the first call) and
+  // its solve, exposed for the tests.
+  void build_local(const Points& X, double a);
+  Eigen::VectorXd local_solve(const Eigen::VectorXd& r) const;
+  const Eigen::SparseMatrix<double>& local_matrix() const;
 
   // Everything a checkpoint needs for a bit-for-bit resume (the factorisation is rebuilt from
   // x_factor, the positions it was made at).
@@ -68,6 +88,11 @@ public:
 private:
   StepReport explicit_step(Points& x, double dt);
   StepReport implicit_step(Points& x, const Points& x_prev, double dt);
+  StepReport rosenbrock_step(Points& x, double dt);
+  bool rosenbrock_kind() const { return opt_.kind == IntegratorKind::Rosenbrock || opt_.kind == IntegratorKind::RosenbrockExact; }
+  bool exact_kind() const { return opt_.kind == IntegratorKind::RosenbrockExact || opt_.kind == IntegratorKind::JFNKExact; }
+  bool local_kind() const { return opt_.kind == IntegratorKind::JFNKLocal || opt_.kind == IntegratorKind::JFNKExact || rosenbrock_kind(); }
+  double local_factor(double dt) const;  // a of W = I + a c B K: dt/2 (jfnk_local), gamma dt (rosenbrock)
   void refactorise(const Points& xmid, double dt);
 
   struct Precond;

@@ -12,7 +12,9 @@ namespace capsflow::coupling {
 double estimated_run_bytes(const Scene& s, int nodes) {
   const bool unsteady = s.Re > 0 || s.scheme == "paper", varmu = s.lambda != 1.0;
   const double per_cell = varmu ? (unsteady ? 800 : 600) : (unsteady ? 380 : 150);
-  const double per_node = s.integrator == "preconditioned" ? 16e3 : 2e3;
+  // the local operator's LU (jfnk_local, rosenbrock): 1.26 GB resident at 2562 nodes (64^3), measured
+  const bool local = s.integrator == "jfnk_local" || s.integrator == "rosenbrock";
+  const double per_node = s.integrator == "preconditioned" ? 16e3 : local ? 500e3 : 2e3;
   return 64e6 + per_cell * std::pow(double(s.n), 3) + per_node * nodes;
 }
 

@@ -3,7 +3,7 @@
 // machine has: a run that cannot fit is refused up front with both figures (instead of failing
 // with bad_alloc minutes later). The estimate is a fit of the peak resident size measured on
 // this code (docs/capsules.md, "Run checks"): 64 MB + n^3 x (150 B Stokes, 380 B finite Re or the
-// paper's scheme, 600 B lambda != 1, 800 B both) + nodes x (2 kB; 16 kB preconditioned).
+// paper's scheme, 600 B lambda != 1, 800 B both) + nodes x (2 kB; 16 kB preconditioned; 500 kB jfnk_local, rosenbrock).
 #include "coupling/scene.hpp"
 
 namespace capsflow::coupling {

@@ -233,8 +233,13 @@ void validate(const Scene& s) {
   range("flow.viscous_tol", s.viscous_tol, 0, 1, false, true);  // 0: automatic
   if (s.kernel != "roma3" && s.kernel != "divfree") bad("flow.kernel", "expected roma3 or divfree, got '" + s.kernel + "'");
   range("flow.indicator_cutoff", s.indicator_cutoff, 0, 0.1, false, true);
-  if (s.integrator != "euler" && s.integrator != "rk2" && s.integrator != "jfnk" && s.integrator != "preconditioned")
-    bad("time.integrator", "expected euler, rk2, jfnk or preconditioned, got '" + s.integrator + "'");
+  if (s.integrator != "euler" && s.integrator != "rk2" && s.integrator != "jfnk" && s.integrator != "preconditioned" &&
+      s.integrator != "jfnk_local" && s.integrator != "rosenbrock" && s.integrator != "rosenbrock_exact" &&
+      s.integrator != "jfnk_exact")
+    bad("time.integrator", "expected euler, rk2, jfnk, preconditioned, jfnk_local, rosenbrock, rosenbrock_exact or jfnk_exact, got '" +
+                               s.integrator + "'");
+  const bool needs_stokes = s.integrator == "preconditioned" || s.integrator == "jfnk_local" || s.integrator == "rosenbrock" ||
+                            s.integrator == "rosenbrock_exact" || s.integrator == "jfnk_exact";
   positive("time.dt", s.dt);
   positive("time.t_end", s.t_end);
   if (s.t_end / s.dt > 1e9) bad("time.dt", "t_end / dt = " + check::show(s.t_end / s.dt) + " steps (more than 1e9)");
@@ -254,15 +259,15 @@ void validate(const Scene& s) {
   check::int_range(where("time.refresh_every"), s.refresh_every, 1, INT_MAX);
   range("time.dt_min_factor", s.dt_min_factor, 0, 1, true);
   if (s.adaptive && s.integrator == "euler")
-    bad("time.adaptive", "needs an error estimate: use rk2, jfnk or preconditioned (euler has none)");
+    bad("time.adaptive", "needs an error estimate: use rk2, jfnk, preconditioned, jfnk_local or rosenbrock (euler has none)");
   positive("time.tolerance", s.tolerance);
   positive("time.dt_max", s.dt_max);
   if (s.adaptive && s.dt_max < s.dt) bad("time.dt_max", "must be >= time.dt = " + check::show(s.dt) + ", got " + check::show(s.dt_max));
-  if (s.Re > 0 && s.integrator == "preconditioned")
-    bad("time.integrator", "the preconditioned integrator needs Re = 0 (use jfnk, euler or rk2 at finite Re)");
+  if (s.Re > 0 && needs_stokes)
+    bad("time.integrator", "the " + s.integrator + " integrator needs Re = 0 (use jfnk, euler or rk2 at finite Re)");
   if (s.scheme != "fast" && s.scheme != "paper") bad("flow.scheme", "expected fast or paper, got '" + s.scheme + "'");
   if (s.scheme == "paper" && !(s.Re > 0)) bad("flow.scheme", "the paper's projection scheme needs Re > 0 (it uses rho/dt)");
-  if (s.scheme == "paper" && s.integrator == "preconditioned") bad("time.integrator", "use jfnk with the paper's scheme");
+  if (s.scheme == "paper" && needs_stokes) bad("time.integrator", "use jfnk with the paper's scheme");
   positive("checks.volume_change", s.max_volume_change);
   positive("checks.area_change", s.max_area_change);
   range("checks.min_angle_deg", s.min_angle_deg, 0, 60, false, true);

@@ -383,3 +383,38 @@ TEST_CASE("dense output: fewer steps than steps cut for output times, the same D
   CHECK(int(d["steps"]) < int(c["steps"]));
   CHECK(std::abs(double(d["final"]["D_xz"]) - double(c["final"]["D_xz"])) < 1e-3);
 }
+
+TEST_CASE("local-mobility integrators: jfnk_local is the implicit midpoint, rosenbrock is second order and resumes bit for bit") {
+  // jfnk_local solves the same update as jfnk (only the preconditioner differs)
+  const std::string dj = tmpdir("local_jfnk"), dl = tmpdir("local_jfnk_local");
+  run_capsule(tiny("jfnk"), quiet(dj));
+  run_capsule(tiny("jfnk_local"), quiet(dl));
+  const Points xj = checkpoint_positions(dj + "/checkpoint.bin"), xl = checkpoint_positions(dl + "/checkpoint.bin");
+  const double scale = xj.cwiseAbs().maxCoeff();
+  CHECK((xj - xl).cwiseAbs().maxCoeff() / scale < 1e-5);
+  // ROS2 W-method: second order for any W (here the local mobility's), against rk2 at dt / 8
+  Scene r = tiny("rk2");
+  r.dt = 0.0025;
+  const std::string dr = tmpdir("local_ref");
+  run_capsule(r, quiet(dr));
+  const Points xr = checkpoint_positions(dr + "/checkpoint.bin");
+  double err[2];
+  for (int i = 0; i < 2; ++i) {
+    Scene s = tiny("rosenbrock");
+    s.dt = 0.02 / (1 << i);
+    const std::string d = tmpdir("local_ros" + std::to_string(i));
+    const nlohmann::json sum = run_capsule(s, quiet(d));
+    CHECK(double(sum["cost"]["fluid_solves_per_step"]) < 2.2);  // 2 per step, + 1 for the fit of c
+    err[i] = (checkpoint_positions(d + "/checkpoint.bin") - xr).cwiseAbs().maxCoeff();
+  }
+  MESSAGE("rosenbrock: max position error " << err[0] << " (dt = 0.02), " << err[1] << " (dt = 0.01), ratio " << err[0] / err[1]);
+  CHECK(err[0] / err[1] > 3.0);  // second order: 4
+  CHECK(err[0] / err[1] < 5.5);
+  // a resumed run continues bit for bit (W rebuilt from the checkpoint's positions)
+  const std::string a = tmpdir("local_resume_full"), b = tmpdir("local_resume_split");
+  Scene s = tiny("rosenbrock", 0.3);
+  s.refresh_every = 4;
+  run_capsule(s, quiet(a));
+  const Points xb = run_split(s, b, 0.14);
+  CHECK((checkpoint_positions(a + "/checkpoint.bin") - xb).cwiseAbs().maxCoeff() == 0.0);
+}

@@ -1,0 +1,139 @@
+// Verification (issue 13, the stiff scene): how well the local mobility c B of jfnk_local and
+// rosenbrock represents the exact immersed-boundary mobility M = J L^-1 S on the modes that make the
+// coupled system stiff. M is assembled column by column (3N fluid solves), the stiff modes are the
+// eigenvectors of M K in the symmetric form M^1/2 K M^1/2 u = lambda u (v = M^1/2 u, force w = K v),
+// and on each the model's ratio rho = c w.Bw / w.Mw is measured (1 = exact). Also: how many of the
+// shell's stiffest modes (top eigenvectors of K alone) the fluid does not see (w.Mw / (m w.w) small).
+// Size from the environment (default 16^3 / 162 nodes for ctest): CAPSFLOW_SPECTRUM="32 2 0.001"
+// (n, refine, G); CAPSFLOW_SPECTRUM_OUT = folder for mobility_spectrum.{csv,json}.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <Eigen/Dense>
+#include <nlohmann/json.hpp>
+
+#include "coupling/capsule_body.hpp"
+#include "coupling/ib_system.hpp"
+#include "coupling/integrators.hpp"
+#include "coupling/local_mobility.hpp"
+#include "coupling/scene.hpp"
+#include "coupling/stokes_flow.hpp"
+
+using namespace capsflow;
+using namespace capsflow::coupling;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+TEST_CASE("mobility spectrum: the exact IB mobility on the stiff modes against the local model c B") {
+  Scene s;
+  s.n = 16;
+  s.refine = 1;
+  s.G = 0.01;
+  if (const char* e = std::getenv("CAPSFLOW_SPECTRUM")) std::istringstream(e) >> s.n >> s.refine >> s.G;
+  CapsuleBody body = make_capsule_body(s, scene_capsule_mesh(s), scene_shell_options(s));
+  const fluid::Grid g(s.n, s.n, s.n, s.box, s.box, s.box);
+  SteadyStokesFlow flow(g, 1.0, 1.0);
+  IBSystem sys(*body.structure, flow);
+  sys.set_kernel(parse_kernel(s.kernel.c_str()));
+  const Points& X = body.markers0;
+  const int n = 3 * static_cast<int>(X.rows());
+  MatrixXd M(n, n);
+  Points F = Points::Zero(X.rows(), 3), U;
+  for (int j = 0; j < n; ++j) {
+    F.data()[j] = 1.0;
+    sys.mobility_apply(X, F, U);
+    F.data()[j] = 0.0;
+    M.col(j) = Eigen::Map<const VectorXd>(U.data(), n);
+  }
+  const double asym = (M - M.transpose()).norm() / M.norm();
+  CHECK(asym < 1e-8);  // J L^-1 S with J = S^T h^3 and a symmetric Stokes solve
+  M = 0.5 * (M + M.transpose());
+  const Eigen::SelfAdjointEigenSolver<MatrixXd> em(M);
+  const double mmax = em.eigenvalues().maxCoeff();
+  CHECK(em.eigenvalues().minCoeff() > -1e-8 * mmax);  // positive semidefinite (dissipation)
+  int m_null = 0;
+  for (int i = 0; i < n; ++i) m_null += em.eigenvalues()[i] < 1e-10 * mmax;
+  const MatrixXd Mh = em.eigenvectors() * em.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal() *
+                      em.eigenvectors().transpose();
+  const MatrixXd K = MatrixXd(*body.structure->stiffness(X));
+  const Eigen::SelfAdjointEigenSolver<MatrixXd> ea(Mh * K * Mh);
+  const Eigen::SparseMatrix<double> B = kernel_overlap(Stencil(g, X, "marker", sys.kernel()));
+  IntegratorOptions io;
+  io.kind = IntegratorKind::JFNKLocal;
+  Integrator integ(sys, io);
+  integ.build_local(X, 0.01);  // fits c as the integrators do
+  const double c = integ.self_mobility();
+  const double lmax = ea.eigenvalues().maxCoeff();
+  // per mode (top 40 % of the spectrum): lambda / lambda_max, rho
+  std::vector<std::pair<double, double>> modes;
+  for (int i = n - 1; i >= 0 && ea.eigenvalues()[i] > 1e-3 * lmax; --i) {
+    const VectorXd w = K * (Mh * ea.eigenvectors().col(i));
+    const double wMw = w.dot(M * w);
+    if (wMw <= 0) continue;
+    modes.emplace_back(ea.eigenvalues()[i] / lmax, c * w.dot(B * w) / wMw);
+  }
+  // the shell's own stiffest modes (K alone): which does the fluid see?
+  const Eigen::SelfAdjointEigenSolver<MatrixXd> ek(K);
+  const double m_self = sys.self_mobility(X, 3);
+  int k_top = std::min(n / 10, 200), k_invisible = 0;
+  for (int i = n - 1; i >= n - k_top; --i) {
+    const VectorXd v = ek.eigenvectors().col(i);
+    k_invisible += v.dot(M * v) < 1e-3 * m_self;
+  }
+  // the table: bins of lambda / lambda_max
+  std::printf(
+      "mobility spectrum: %d^3, %d markers, G = %g; c = %.4g, self-mobility m0 = %.4g, lambda_max(MK) = %.4g "
+      "(explicit midpoint stable below dt = 2 / lambda_max = %.4g)\n",
+      s.n, n / 3, s.G, c, m_self, lmax, 2 / lmax);
+  std::printf(
+      "  M: %d of %d eigenvalues < 1e-10 max; of the %d stiffest modes of K, %d have v.Mv < 1e-3 m0 "
+      "(invisible to the fluid)\n",
+      m_null, n, k_top, k_invisible);
+  std::printf("  %-22s %6s %9s %9s %9s\n", "lambda / lambda_max", "modes", "rho min", "rho med", "rho max");
+  nlohmann::json bins = nlohmann::json::array();
+  const double edges[] = {1.0, 0.5, 0.25, 0.1, 0.03, 0.01, 1e-3};
+  for (int b = 0; b + 1 < 7; ++b) {
+    std::vector<double> r;
+    for (const auto& [l, rho] : modes)
+      if (l <= edges[b] && l > edges[b + 1]) r.push_back(rho);
+    if (r.empty()) continue;
+    std::sort(r.begin(), r.end());
+    std::printf("  (%6.3f, %6.3f]       %6zu %9.3g %9.3g %9.3g\n", edges[b + 1], edges[b], r.size(),
+                r.front(), r[r.size() / 2], r.back());
+    bins.push_back({{"lo", edges[b + 1]},
+                    {"hi", edges[b]},
+                    {"modes", r.size()},
+                    {"rho_min", r.front()},
+                    {"rho_median", r[r.size() / 2]},
+                    {"rho_max", r.back()}});
+  }
+  const char* out = std::getenv("CAPSFLOW_SPECTRUM_OUT");
+  const std::filesystem::path dir = out ? out : std::filesystem::path(CAPSFLOW_BINARY_DIR) / "test-runs";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream csv(dir / "mobility_spectrum.csv");
+    csv << "lambda_over_lambda_max,rho\n";
+    csv.precision(10);
+    for (const auto& [l, rho] : modes) csv << l << ',' << rho << '\n';
+  }
+  std::ofstream(dir / "mobility_spectrum.json") << nlohmann::json{
+      {"n", s.n},
+      {"markers", n / 3},
+      {"G", s.G},
+      {"c", c},
+      {"self_mobility", m_self},
+      {"lambda_max", lmax},
+      {"dt_explicit_bound", 2 / lmax},
+      {"M_null", m_null},
+      {"dofs", n},
+      {"K_top", k_top},
+      {"K_top_invisible", k_invisible},
+      {"M_asymmetry", asym},
+      {"bins", bins}}.dump(2);
+}
