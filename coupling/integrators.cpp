@@ -28,8 +28,9 @@ IntegratorKind parse_integrator(const std::string& s) {
   if (s == "rosenbrock") return IntegratorKind::Rosenbrock;
   if (s == "rosenbrock_exact") return IntegratorKind::RosenbrockExact;
   if (s == "jfnk_exact") return IntegratorKind::JFNKExact;
-  throw Error("integrator: expected euler, rk2, jfnk, preconditioned, jfnk_local, rosenbrock, rosenbrock_exact or jfnk_exact, got '" +
-              s + "'");
+  if (s == "rosenbrock3_exact") return IntegratorKind::Rosenbrock3Exact;
+  throw Error("integrator: expected euler, rk2, jfnk, preconditioned, jfnk_local, rosenbrock, rosenbrock_exact, jfnk_exact or "
+              "rosenbrock3_exact, got '" + s + "'");
 }
 
 std::string to_string(IntegratorKind k) {
@@ -41,6 +42,7 @@ std::string to_string(IntegratorKind k) {
     case IntegratorKind::Rosenbrock: return "rosenbrock";
     case IntegratorKind::RosenbrockExact: return "rosenbrock_exact";
     case IntegratorKind::JFNKExact: return "jfnk_exact";
+    case IntegratorKind::Rosenbrock3Exact: return "rosenbrock3_exact";
     default: return "preconditioned";
   }
 }
@@ -52,7 +54,8 @@ struct Integrator::Precond {
   Eigen::SparseMatrix<double> P;
   Eigen::SparseMatrix<double> W;  // I + a c B K (jfnk_local, rosenbrock)
   Eigen::UmfPackLU<Eigen::SparseMatrix<double>> wlu;
-  Eigen::PartialPivLU<Eigen::MatrixXd> wdense;  // rosenbrock_exact
+  Eigen::PartialPivLU<Eigen::MatrixXd> wdense;  // the *_exact diagnostics
+  Eigen::MatrixXd MK;                           // M K (rosenbrock3_exact)
   bool dense = false;
 };
 
@@ -60,7 +63,21 @@ namespace {
 constexpr double kGamma = 1.0 + 0.70710678118654752440;  // ROS2, L-stable
 }
 
-double Integrator::local_factor(double dt) const { return rosenbrock_kind() ? kGamma * dt : 0.5 * dt; }
+// ROS34PW2 (Rang & Angermann 2005) in the form (I - gamma h A) k_i = h f(y + sum a_ij k_j) + h A sum g_ij k_j,
+// y1 = y + sum b_i k_i, bh the embedded second-order weights
+constexpr double kGamma3 = 4.3586652150845900e-1;
+constexpr double kA3[4][3] = {{0, 0, 0}, {8.7173304301691801e-1, 0, 0}, {8.4457060015369423e-1, -1.1299064236484185e-1, 0}, {0, 0, 1}};
+constexpr double kG3[4][3] = {{0, 0, 0},
+                              {-8.7173304301691801e-1, 0, 0},
+                              {-9.0338057013044082e-1, 5.4180672388095326e-2, 0},
+                              {2.4212380706095346e-1, -1.2232505839045147, 5.4526025533510214e-1}};
+constexpr double kB3[4] = {2.4212380706095346e-1, -1.2232505839045147, 1.5452602553351020, 4.3586652150845900e-1};
+constexpr double kBh3[4] = {3.7810903145819369e-1, -9.6042292212423178e-2, 0.5, 2.1793326075422950e-1};
+
+double Integrator::local_factor(double dt) const {
+  if (opt_.kind == IntegratorKind::Rosenbrock3Exact) return kGamma3 * dt;
+  return rosenbrock_kind() ? kGamma * dt : 0.5 * dt;
+}
 
 void Integrator::build_local(const Points& X, double a) {
   const Eigen::SparseMatrix<double>* K = sys_.body().stiffness(X);
@@ -78,8 +95,8 @@ void Integrator::build_local(const Points& X, double a) {
     }
     m0_ = 1.0;
     std::fprintf(stderr, "%s: dense mobility assembled (%d fluid solves)\n", to_string(opt_.kind).c_str(), n);
-    const Eigen::MatrixXd W = Eigen::MatrixXd::Identity(n, n) + a * (M * (*K));
-    pc_->wdense.compute(W);
+    pc_->MK = M * (*K);
+    pc_->wdense.compute(Eigen::MatrixXd::Identity(n, n) + a * pc_->MK);
     pc_->dense = pc_->ready = true;
     steps_since_refresh_ = 0;
     x_factor_ = X;
@@ -115,7 +132,46 @@ void Integrator::build_local(const Points& X, double a) {
 Vec Integrator::local_solve(const Vec& r) const { return pc_->dense ? Vec(pc_->wdense.solve(r)) : Vec(pc_->wlu.solve(r)); }
 const Eigen::SparseMatrix<double>& Integrator::local_matrix() const { return pc_->W; }
 
+StepReport Integrator::rosenbrock3_step(Points& x, double dt) {
+  StepReport rep;
+  const long s0 = sys_.fluid_solves();
+  if (!pc_->ready || std::abs(dt - last_dt_) > 1e-6 * dt || steps_since_refresh_ >= opt_.refresh_every) {
+    build_local(x, local_factor(dt));
+    last_dt_ = dt;
+    rep.refactorised = true;
+  }
+  ++steps_since_refresh_;
+  Vec k[4];
+  Points U, xi;
+  for (int i = 0; i < 4; ++i) {
+    xi = x;
+    Vec gk = Vec::Zero(3 * x.rows());
+    for (int j = 0; j < i; ++j) {
+      flat(xi) += kA3[i][j] * k[j];
+      gk += kG3[i][j] * k[j];
+    }
+    sys_.marker_velocity(xi, dt, U);
+    k[i] = local_solve(dt * flat(U) - dt * (pc_->MK * gk));  // A = -M K
+  }
+  rep.fluid_solves = sys_.fluid_solves() - s0;
+  Vec dx = Vec::Zero(k[0].size()), e = Vec::Zero(k[0].size());
+  for (int i = 0; i < 4; ++i) {
+    dx += kB3[i] * k[i];
+    e += (kB3[i] - kBh3[i]) * k[i];
+  }
+  if (!dx.allFinite()) {
+    rep.converged = false;
+    rep.message = "non-finite stage values: the Rosenbrock step went unstable (reduce dt)";
+    pc_->ready = false;
+    return rep;
+  }
+  rep.error = e.lpNorm<Eigen::Infinity>();  // O(dt^3), used as the O(dt^2) estimates are
+  flat(x) += dx;
+  return rep;
+}
+
 StepReport Integrator::rosenbrock_step(Points& x, double dt) {
+  if (opt_.kind == IntegratorKind::Rosenbrock3Exact) return rosenbrock3_step(x, dt);
   StepReport rep;
   const long s0 = sys_.fluid_solves();
   if (!pc_->ready || std::abs(dt - last_dt_) > 1e-6 * dt || steps_since_refresh_ >= opt_.refresh_every) {

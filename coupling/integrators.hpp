@@ -19,6 +19,10 @@
 //  Rosenbrock exact  a diagnostic (small meshes only): the same step with the exact IB mobility in W,
 //                 W = I + gamma dt M K, M assembled column by column (3N fluid solves per refresh, counted)
 //                 and factorised dense: what the W-method gives when the mobility model is exact.
+//  Rosenbrock3 exact  a diagnostic likewise: the third-order L-stable ROS34PW2 W-method (Rang &
+//                 Angermann 2005; 4 fluid solves per step) with W = I + gamma dt M K, the exact M. (With
+//                 c B it is not usable: its amplification at large dt lambda grows without bound where
+//                 the model under-estimates M by 3x, the stiff modes' case.)
 //  JFNK exact     a diagnostic likewise: the implicit midpoint preconditioned by P = I + (dt/2) M K with
 //                 the exact M (the fewest Krylov iterations a mobility-times-tangent preconditioner can give).
 // Each evaluation of U is one fluid solve; the reports count them.
@@ -30,8 +34,8 @@
 
 namespace capsflow::coupling {
 
-enum class IntegratorKind { Euler, RK2, JFNK, Preconditioned, JFNKLocal, Rosenbrock, RosenbrockExact, JFNKExact };
-// euler | rk2 | jfnk | preconditioned | jfnk_local | rosenbrock | rosenbrock_exact | jfnk_exact
+enum class IntegratorKind { Euler, RK2, JFNK, Preconditioned, JFNKLocal, Rosenbrock, RosenbrockExact, JFNKExact, Rosenbrock3Exact };
+// euler | rk2 | jfnk | preconditioned | jfnk_local | rosenbrock | rosenbrock_exact | jfnk_exact | rosenbrock3_exact
 IntegratorKind parse_integrator(const std::string& s);
 std::string to_string(IntegratorKind k);
 
@@ -89,8 +93,15 @@ private:
   StepReport explicit_step(Points& x, double dt);
   StepReport implicit_step(Points& x, const Points& x_prev, double dt);
   StepReport rosenbrock_step(Points& x, double dt);
-  bool rosenbrock_kind() const { return opt_.kind == IntegratorKind::Rosenbrock || opt_.kind == IntegratorKind::RosenbrockExact; }
-  bool exact_kind() const { return opt_.kind == IntegratorKind::RosenbrockExact || opt_.kind == IntegratorKind::JFNKExact; }
+  StepReport rosenbrock3_step(Points& x, double dt);
+  bool rosenbrock_kind() const {
+    return opt_.kind == IntegratorKind::Rosenbrock || opt_.kind == IntegratorKind::RosenbrockExact ||
+           opt_.kind == IntegratorKind::Rosenbrock3Exact;
+  }
+  bool exact_kind() const {
+    return opt_.kind == IntegratorKind::RosenbrockExact || opt_.kind == IntegratorKind::JFNKExact ||
+           opt_.kind == IntegratorKind::Rosenbrock3Exact;
+  }
   bool local_kind() const { return opt_.kind == IntegratorKind::JFNKLocal || opt_.kind == IntegratorKind::JFNKExact || rosenbrock_kind(); }
   double local_factor(double dt) const;  // a of W = I + a c B K: dt/2 (jfnk_local), gamma dt (rosenbrock)
   void refactorise(const Points& xmid, double dt);
