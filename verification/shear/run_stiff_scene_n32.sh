@@ -5,6 +5,7 @@
 # 3N = 1926 fluid solves per refresh; the table also gives the solves without them):
 #   rosenbrock_exact  the ROS2 W-method with W = I + gamma dt M K (the best a mobility model can do there)
 #   jfnk_exact        the implicit midpoint preconditioned by I + (dt/2) M K (the fewest Krylov iterations)
+#   rosenbrock3_exact the third-order ROS34PW2 W-method with W = I + gamma dt M K (4 solves per step)
 # and the exact mobility's spectrum against the local model (mobility_spectrum.{txt,csv,json,png}).
 #   nice -n 10 bash verification/shear/run_stiff_scene_n32.sh [OUT]
 set -euo pipefail
@@ -32,6 +33,12 @@ for dt in 0.01 0.02 0.04 0.05; do run rosenbrock_dt$dt --set 'time.integrator="r
 run rosenbrock_exact_dt0.02 --set 'time.integrator="rosenbrock_exact"' $(fixed 0.02) --set time.refresh_every=10
 run rosenbrock_exact_dt0.05 --set 'time.integrator="rosenbrock_exact"' $(fixed 0.05) --set time.refresh_every=10
 run rosenbrock_exact_every_dt0.05 --set 'time.integrator="rosenbrock_exact"' $(fixed 0.05) --set time.refresh_every=1
+for dt in 0.05 0.1; do  # third order (ROS34PW2), exact M refreshed every step
+  run rosenbrock3_exact_every_dt$dt --set 'time.integrator="rosenbrock3_exact"' $(fixed $dt) --set time.refresh_every=1
+done
+# the same with M (and K) frozen at t = 0 for the whole run (one assembly)
+run rosenbrock3_exact_frozen_dt0.05 --set 'time.integrator="rosenbrock3_exact"' $(fixed 0.05) --set time.refresh_every=1000
+run rosenbrock3_exact_frozen_dt0.1 --set 'time.integrator="rosenbrock3_exact"' $(fixed 0.1) --set time.refresh_every=1000
 "$PY" verification/shear/stiff_scene_table.py "$OUT" "32^3 / 642, G = 0.001"
 # the exact mobility on the stiff modes against the local model (coupling/tests/test_mobility_spectrum.cpp)
 [ -f "$OUT/mobility_spectrum.json" ] || CAPSFLOW_SPECTRUM="32 2 0.001" CAPSFLOW_SPECTRUM_OUT="$OUT" \
