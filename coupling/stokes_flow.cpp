@@ -11,7 +11,7 @@
 namespace capsflow::coupling {
 
 SteadyStokesFlow::SteadyStokesFlow(const fluid::Grid& g, double viscosity, double shear_rate, bool measure)
-    : g_(g), mu_(viscosity), shear_(shear_rate), fft_(g, 0.0, viscosity, measure), p_(g.cells()) {
+    : g_(g), mu_(viscosity), shear_(shear_rate), measure_(measure), fft_(g, 0.0, viscosity, measure), p_(g.cells()) {
   if (!(viscosity > 0)) throw Error("viscosity must be positive");
 }
 
@@ -52,7 +52,7 @@ void SteadyStokesFlow::set_region(double zmin, double zmax) {
 void SteadyStokesFlow::apply_window() {
   if (varmu_) varmu_->set_output_window(wk0_, wk1_);
   if (wk1_ > 0) {
-    if (!win_) win_ = std::make_unique<fluid::StokesWindow>(g_, mu_);
+    if (!win_) win_ = std::make_unique<fluid::StokesWindow>(g_, mu_, measure_);
     win_->set_window(wk0_, wk1_);
   }
 }

@@ -40,6 +40,7 @@ public:
 private:
   fluid::Grid g_;
   double mu_, shear_;
+  bool measure_;  // FFTW planning of every solver made here (false: reproducible across processes)
   fluid::StokesFFT fft_;
   std::unique_ptr<fluid::StokesVarMu> varmu_;
   bool varmu_on_ = false;

@@ -14,7 +14,7 @@ std::size_t nvel(const Grid& g) { return 2 * g.cells() + g.size(Comp::W); }
 }  // namespace
 
 StokesVarMu::StokesVarMu(const Grid& g, double alpha, double beta, const KrylovOptions& opt, bool measure)
-    : g_(g), alpha_(alpha), beta_(beta), opt_(opt), pre_(g, alpha, beta, measure),
+    : g_(g), alpha_(alpha), beta_(beta), opt_(opt), pre_(g, alpha, beta, measure), measure_(measure),
       tu_(g), tr_(g), tg_(g), tp_(g.cells()), tq_(g.cells()) {
   mu_.build(g, Field(g.cells(), 1.0));
 }

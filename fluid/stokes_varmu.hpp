@@ -119,6 +119,7 @@ private:
   EdgeMu mu_;
   double mu_ref_ = 1;
   StokesFFT pre_;
+  bool measure_ = true;  // FFTW_MEASURE for the plans made later (window); false: reproducible across processes
   KrylovReport last_;
   MacField tu_, tr_, tg_, cr_, cz_, cd_, cq_, best_;
   Field tp_, tq_;

@@ -121,7 +121,7 @@ void StokesVarMu::choose_window() {
   if (!(windowed_ && win_->k0() <= k0 && win_->k1() >= k1 && win_->viscosity() == beta_ * mu_ref_)) {
     windowed_ = k1 - k0 <= (3 * nz) / 5;  // a window of most of the box gains nothing
     if (!windowed_) return;
-    if (!win_ || win_->viscosity() != beta_ * mu_ref_) win_ = std::make_unique<StokesWindow>(g_, beta_ * mu_ref_);
+    if (!win_ || win_->viscosity() != beta_ * mu_ref_) win_ = std::make_unique<StokesWindow>(g_, beta_ * mu_ref_, measure_);
     win_->set_window(k0, k1);
   }
   // E's rows for the iterations' solves (E may have moved while the window holds): plans only if changed
