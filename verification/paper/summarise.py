@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Every run of the paper study in one markdown table: resolution, integrator, gamma t reached,
-how it ended, mesh quality (lowest min angle, largest aspect ratio over the run), volume and area
-change at the end, smallest principal tension, wall time; then the longest run of each shape.
+how it ended, mesh quality (smallest element angle at the start, lowest min angle, largest aspect ratio over the run), volume and area
+change at the end, smallest principal tension, the run checks that fired, wall time; then the longest run of each shape.
 
     /usr/bin/python3 verification/paper/summarise.py [RESULTS_DIR] > verification/results/paper/runs.md
 """
+import csv
 import os
 import sys
 
@@ -18,12 +19,26 @@ def shape(name):
             "bcsk": "biconcave (Skalak)", "sph": "sphere (NH)", "sphsk": "sphere (Skalak)"}[name.split("_")[0]]
 
 
+def checks_fired(r):
+    """The run checks that failed at some output (the time series' `checks` column), with the first time."""
+    out = {}
+    with open(os.path.join(r.dir, "timeseries.csv")) as f:
+        rd = csv.DictReader(f)
+        if "checks" not in (rd.fieldnames or []):
+            return "not recorded (older code)"
+        for row in rd:
+            c = row.get("checks", "ok")
+            for k in c.split("+") if c and c != "ok" else []:
+                out.setdefault(k, row["t"])
+    return ", ".join(f"{k} (t = {t})" for k, t in out.items()) or "none"
+
+
 def main():
     res = sys.argv[1] if len(sys.argv) > 1 else pl.RES
     d = os.path.join(res, "runs")
     runs = [pl.Run(os.path.join(d, n)) for n in sorted(os.listdir(d)) if os.path.exists(os.path.join(d, n, "timeseries.csv"))]
-    print("| run | grid / nodes | integrator | γ̇t reached | status | lowest min angle (°) | largest aspect | ΔV/V end | ΔA/A end | min tension / Gs | wall (s) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    print("| run | grid / nodes | integrator | γ̇t reached | status | min angle at t = 0 (°) | lowest min angle (°) | largest aspect | ΔV/V end | ΔA/A end | min tension / Gs | checks fired | wall (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     total = 0.0
     for r in runs:
         v = pl.validity(r)
@@ -32,8 +47,8 @@ def main():
         integ = s.get("integrator", "?") + (" adaptive" if s.get("adaptive") else "")
         tmin = v.get("min_principal_tension_over_Gs")
         print(f"| {r.name} | {s.get('grid', '?')}³ / {s.get('nodes', '?')} | {integ} | {v['t_reached']:.1f} | {v['status']} | "
-              f"{v['lowest_min_angle_deg']:.1f} | {v['largest_aspect_ratio']:.2f} | {100 * v['final_volume_change']:+.3f} % | "
-              f"{100 * v['final_area_change']:+.2f} % | {'' if tmin is None else f'{tmin:.2f}'} | {v['wall_s']:.0f} |")
+              f"{float(r.col('min_angle_deg')[0]):.1f} | {v['lowest_min_angle_deg']:.1f} | {v['largest_aspect_ratio']:.2f} | {100 * v['final_volume_change']:+.3f} % | "
+              f"{100 * v['final_area_change']:+.2f} % | {'' if tmin is None else f'{tmin:.2f}'} | {checks_fired(r)} | {v['wall_s']:.0f} |")
     print(f"\nTotal wall time of these runs: {total / 3600:.2f} h.\n")
     print("Longest run of each shape:\n")
     print("| shape | run | γ̇t | min angle at the end (°) | largest aspect at the end | ΔV/V end | status |")
