@@ -6,14 +6,15 @@
 #   bash verification/paper/fig11.sh                   # 64^3 / 2562 nodes, t = 100
 #   GRID=32 REFINE=2 bash verification/paper/fig11.sh  # the second grid
 #   QUICK=1 bash verification/paper/fig11.sh           # 32^3 / 642, lambda = 1, t = 60, tol 1e-3
-# PAPER_T_END (default 100) and L1_TOL (default 1e-4) shorten the lambda = 1 search, e.g.
+# PAPER_T_END (default 100; its record is then figures/bisection_L<lambda>_<tag>_t<T>.json) and
+# L1_TOL (default 1e-4) change the lambda = 1 search, e.g.
 #   LAMBDAS=1 PAPER_T_END=60 L1_TOL=2.5e-4 bash verification/paper/fig11.sh
 # LAMBDAS (default "1 10") selects the viscosity ratios; the lambda = 10 bracket (L10_LO, L10_HI) defaults to the one found by the Fig. 10 scan.
 source "$(dirname "$0")/common.sh"
 T=${PAPER_T_END:-$(tq 60 100)}
 bis() {
   local lam=$1 lo=$2 hi=$3 tol=$4 G
-  while G=$("$PY" "$PAPER/transition_bisect.py" "$lam" "$lo" "$hi" "$tol" "$T"); do
+  while G=$("$PY" "$PAPER/transition_bisect.py" "$lam" "$lo" "$hi" "$tol" "$T" "${PAPER_T_END:+_t$T}"); do
     run s0.9_G${G}_L${lam} spheroid_0.9.toml "$T" --set shell.G="$G" --set flow.lambda="$lam" --set time.output_every=0.1
   done
 }

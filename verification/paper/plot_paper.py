@@ -275,6 +275,7 @@ def fig11(F):
     main = [b for b in bs if b["lambda"] == "1" and b["tag"] == pl.TAG]
     if main:
         b = main[0]
+        F.extra["panels_ab_from"] = f"bisection lambda = 1, {b['tag']}, t_end = {b['t_end']}"
         for a, side, lab in [(ax[0], "lo", "a"), (ax[1], "hi", "b")]:
             G = b["bracket"][side]
             r = F.get(f"s0.9_G{G}_L1", b["tag"])
@@ -293,9 +294,9 @@ def fig11(F):
             ax[2].plot(float(G), y, "v" if m == "tumbling" else "o", color="C3" if m == "tumbling" else "C0", ms=6)
         if "bracket" not in b:
             continue
-        ax[2].text(float(b["bracket"]["hi"]), y + 0.15, f" λ = {b['lambda']}, {b['tag']}: Gc ∈ [{b['bracket']['lo']}, "
+        ax[2].text(float(b["bracket"]["hi"]), y + 0.15, f" λ = {b['lambda']}, {b['tag']}, γ̇t ≤ {b['t_end']:g}: Gc ∈ [{b['bracket']['lo']}, "
                    f"{b['bracket']['hi']}]" + ("" if b["converged"] else " (not converged)"), fontsize=7)
-        F.extra.setdefault("bisections", {})[f"lambda{b['lambda']}_{b['tag']}"] = b
+        F.extra.setdefault("bisections", {})[f"lambda{b['lambda']}_{b['tag']}_t{b['t_end']:g}"] = b
     ax[2].set_xscale("log")
     ax[2].set_xlabel("G (▼ tumbling, ● swinging; criterion: θ crosses −π/2 after γ̇t = 20)")
     ax[2].set_yticks([])

@@ -44,6 +44,9 @@ def table(js):
         print(f"| {k} | {n['t_end']:.1f} | {Ds} | {ths} | {m} | {osc} | "
               f"{fmt(v['lowest_min_angle_deg'], '{:.1f}')} | {100 * v['max_abs_volume_change']:.3f} % | "
               f"{100 * v['final_area_change']:+.2f} % | {v['wall_s']:.0f} |")
+    ch = [(k, n["D_change_last2"]) for k, n in js["runs"].items() if n.get("D_change_last2") is not None]
+    if ch:
+        print("\nchange of D over the last 2 time units (steadiness): " + ", ".join(f"{k} {c:+.1e}" for k, c in ch))
     for k, b in js.get("bisections", {}).items():
         print(f"\nbisection {k}: bracket {b.get('bracket')}, Gc = {fmt(b.get('Gc'), '{:.5f}')} ± "
               f"{fmt(b.get('uncertainty'), '{:.5f}')}, converged: {b['converged']}, t_end {b['t_end']}, "

@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
 """Bisection for the tumbling -> swinging critical G of the b/a = 0.9 spheroid (Fig. 11).
 
-    transition_bisect.py LAMBDA LO HI TOL T_END     (environment: PAPER_RES, PAPER_TAG from common.sh)
+    transition_bisect.py LAMBDA LO HI TOL T_END [SUFFIX]   (environment: PAPER_RES, PAPER_TAG from common.sh)
 
 Reads every finished run s0.9_G<G>_L<LAMBDA>_<tag> that reached T_END, classifies it with
 paperlib.classify (tumbling: theta crosses -pi/2, mod pi, after gamma t = T_TRANSIENT), and
 prints the next G to run: LO and HI first (the bracket must tumble at LO and swing at HI), then
 midpoints (geometric while HI/LO > 3) until the bracket [largest tumbling G, smallest swinging G above it] is at most TOL
 wide. Exit status 0 with a G on stdout: run it; 1: converged (or stuck), the record
-figures/bisection_L<LAMBDA>_<tag>.json is written in both cases.
+figures/bisection_L<LAMBDA>_<tag><SUFFIX>.json is written in both cases (SUFFIX, e.g. _t200, keeps
+the record of a search with another end time apart).
 """
 import json
 import os
@@ -26,6 +27,7 @@ def fmt(g):
 
 def main():
     lam, lo0, hi0, tol, t_end = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4]), float(sys.argv[5])
+    suffix = sys.argv[6] if len(sys.argv) > 6 else ""
     pat = re.compile(rf"^s0\.9_G([0-9.e-]+)_L{re.escape(lam)}_{re.escape(pl.TAG)}$")
     runs, failed = {}, []
     d = os.path.join(pl.RES, "runs")
@@ -72,9 +74,10 @@ def main():
                 rec["converged"] = True
     out = os.path.join(pl.RES, "figures")
     os.makedirs(out, exist_ok=True)
-    with open(os.path.join(out, f"bisection_L{lam}_{pl.TAG}.json.tmp"), "w") as f:
+    with open(os.path.join(out, f"bisection_L{lam}_{pl.TAG}{suffix}.json.tmp"), "w") as f:
         json.dump(rec, f, indent=1)
-    os.replace(os.path.join(out, f"bisection_L{lam}_{pl.TAG}.json.tmp"), os.path.join(out, f"bisection_L{lam}_{pl.TAG}.json"))
+    name = f"bisection_L{lam}_{pl.TAG}{suffix}.json"
+    os.replace(os.path.join(out, name + ".tmp"), os.path.join(out, name))
     if nxt is not None and fmt(nxt) not in failed:
         print(fmt(nxt))
         return 0
