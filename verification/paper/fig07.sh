@@ -10,7 +10,7 @@ for C in $(tq "1 10" "1 10 50"); do
     # the implicit midpoint (JFNK, adaptive) was 1.45x faster there (64^3, 1 time unit: 36 s vs 52 s)
     imp=()
     [ "$C" = 50 ] && [ "$G" = 0.0125 ] && imp=(--set time.integrator='"jfnk"')
-    run sphsk_C${C}_G${G} sphere_skalak.toml "$(tq 3 12)" --set shell.G=$G --set shell.c11=$C "${imp[@]}"
+    run sphsk_C${C}_G${G} sphere_skalak.toml "${PAPER_T_END:-$(tq 3 12)}" --set shell.G=$G --set shell.c11=$C "${imp[@]}"
   done
 done
 plot fig07

@@ -215,7 +215,8 @@ def fig07(F):
         for G in ["0.0125", "0.025", "0.05", "0.1", "0.2"]:
             r = F.get(f"sphsk_C{C}_G{G}")
             if r:
-                n = F.record(f"C{C}_G{G}", r)
+                s = r.t >= r.t_end - 2
+                n = F.record(f"C{C}_G{G}", r, D_change_last2=float(r.D[-1] - r.D[s][0]))
                 Gs.append(float(G))
                 D.append(n["D_mean_last20"])
                 th.append(n["theta_over_pi_mean_last20"])
