@@ -29,17 +29,20 @@ def halves(r):
 
 
 def checks_fired(r):
-    """The run checks that failed at some output (the time series' `checks` column), with the first time."""
+    """The run checks that failed at some output (the time series' `checks` column): first time and
+    at how many outputs."""
     out = {}
     with open(os.path.join(r.dir, "timeseries.csv")) as f:
         rd = csv.DictReader(f)
         if "checks" not in (rd.fieldnames or []):
             return "not recorded (older code)"
+        n = 0
         for row in rd:
+            n += 1
             c = row.get("checks", "ok")
             for k in c.split("+") if c and c != "ok" else []:
-                out.setdefault(k, row["t"])
-    return ", ".join(f"{k} (t = {t})" for k, t in out.items()) or "none"
+                out.setdefault(k, [row["t"], 0])[1] += 1
+    return ", ".join(f"{k} (from t = {t}, at {m} of {n} outputs)" for k, (t, m) in out.items()) or "none"
 
 
 def main():
