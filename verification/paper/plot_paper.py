@@ -268,14 +268,21 @@ def bisections():
     return out
 
 
+def main_bisection(bs):
+    """The lambda = 1 record of this resolution; when it has no bracket yet, the finished lambda = 1
+    record of another resolution (its tag is shown in the panel titles)."""
+    own = [b for b in bs if b["lambda"] == "1" and b["tag"] == pl.TAG and "bracket" in b]
+    other = [b for b in bs if b["lambda"] == "1" and "bracket" in b]
+    return (own or other or [None])[0]
+
+
 def fig11(F):
     bs = bisections()
     f, ax = plt.subplots(1, 3, figsize=(16, 4))
     f.suptitle("Fig. 11: b/a = 0.9, tumbling → swinging: θ(t) at the two ends of the final bracket, "
                "and every bisection run", fontsize=10)
-    main = [b for b in bs if b["lambda"] == "1" and b["tag"] == pl.TAG]
-    if main:
-        b = main[0]
+    b = main_bisection(bs)
+    if b:
         F.extra["panels_ab_from"] = f"bisection lambda = 1, {b['tag']}, t_end = {b['t_end']}"
         for a, side, lab in [(ax[0], "lo", "a"), (ax[1], "hi", "b")]:
             G = b["bracket"][side]
@@ -311,12 +318,15 @@ def fig12(F):
     f, ax = plt.subplots(1, 4, figsize=(16, 4))
     f.suptitle("Fig. 12: θ against the phase angle δ (75), b/a = 0.9, λ = 1", fontsize=10)
     cases = [("a", "0.05", "swinging (tank-treading)"), ("b", "0.005", "tumbling")]
-    main = [b for b in bisections() if b["lambda"] == "1" and b["tag"] == pl.TAG]
-    if main:
-        cases += [("c", main[0]["bracket"]["lo"], "near the transition, below"),
-                  ("d", main[0]["bracket"]["hi"], "near the transition, above")]
-    for a, (lab, G, what) in zip(ax, cases):
-        r = F.get(f"s0.9_G{G}_L1")
+    cases = [c + (None,) for c in cases]
+    b = main_bisection(bisections())
+    if b:
+        cases += [("c", b["bracket"]["lo"], "near the transition, below", b["tag"]),
+                  ("d", b["bracket"]["hi"], "near the transition, above", b["tag"])]
+    for a, (lab, G, what, tag) in zip(ax, cases):
+        r = F.get(f"s0.9_G{G}_L1", tag)
+        if tag and tag != pl.TAG:
+            what += f" ({tag})"
         if r:
             d = r.col("delta") / math.pi
             th = r.theta / math.pi
