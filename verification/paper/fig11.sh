@@ -9,7 +9,9 @@
 # PAPER_T_END (default 100; its record is then figures/bisection_L<lambda>_<tag>_t<T>.json) and
 # L1_TOL (default 1e-4) change the lambda = 1 search, e.g.
 #   LAMBDAS=1 PAPER_T_END=60 L1_TOL=2.5e-4 bash verification/paper/fig11.sh
-# LAMBDAS (default "1 10") selects the viscosity ratios; the lambda = 10 bracket (L10_LO, L10_HI) defaults to the one found by the Fig. 10 scan.
+# LAMBDAS (default "1 10") selects the viscosity ratios; the lambda = 10 bracket (L10_LO, L10_HI)
+# defaults to [0.005, 0.01]: the Fig. 10 scan (64^3) and the 32^3 search tumble at 0.005 and swing
+# at 0.01 ([0.01, 0.2], the first default, swings at both ends).
 source "$(dirname "$0")/common.sh"
 T=${PAPER_T_END:-$(tq 60 100)}
 bis() {
@@ -21,7 +23,7 @@ bis() {
 for lam in $(tq 1 "${LAMBDAS:-1 10}"); do
   case $lam in
     1) bis 1 0.005 0.01 "${L1_TOL:-$(tq 1e-3 1e-4)}" ;;
-    10) bis 10 "${L10_LO:-0.01}" "${L10_HI:-0.2}" "${L10_TOL:-2e-3}" ;;
+    10) bis 10 "${L10_LO:-0.005}" "${L10_HI:-0.01}" "${L10_TOL:-2.5e-4}" ;;
   esac
 done
 plot fig11
