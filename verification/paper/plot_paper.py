@@ -215,7 +215,8 @@ def fig07(F):
         for G in ["0.0125", "0.025", "0.05", "0.1", "0.2"]:
             r = F.get(f"sphsk_C{C}_G{G}")
             if r:
-                n = F.record(f"C{C}_G{G}", r)
+                s = r.t >= r.t_end - 2
+                n = F.record(f"C{C}_G{G}", r, D_change_last2=float(r.D[-1] - r.D[s][0]))
                 Gs.append(float(G))
                 D.append(n["D_mean_last20"])
                 th.append(n["theta_over_pi_mean_last20"])
@@ -253,7 +254,7 @@ def fig09(F):
 
 
 def fig10(F):
-    spheroid_G(F, ["0.01", "0.02", "0.05", "0.1", "0.2"], "10", "Fig. 10: b/a = 0.9, λ = 10", t_osc=20.0)
+    spheroid_G(F, ["0.005", "0.01", "0.02", "0.05", "0.1", "0.2"], "10", "Fig. 10: b/a = 0.9, λ = 10", t_osc=20.0)
 
 
 def bisections():
@@ -267,14 +268,22 @@ def bisections():
     return out
 
 
+def main_bisection(bs):
+    """The lambda = 1 record of this resolution; when it has no bracket yet, the finished lambda = 1
+    record of another resolution (its tag is shown in the panel titles)."""
+    own = [b for b in bs if b["lambda"] == "1" and b["tag"] == pl.TAG and "bracket" in b]
+    other = [b for b in bs if b["lambda"] == "1" and "bracket" in b]
+    return (own or other or [None])[0]
+
+
 def fig11(F):
     bs = bisections()
     f, ax = plt.subplots(1, 3, figsize=(16, 4))
     f.suptitle("Fig. 11: b/a = 0.9, tumbling → swinging: θ(t) at the two ends of the final bracket, "
                "and every bisection run", fontsize=10)
-    main = [b for b in bs if b["lambda"] == "1" and b["tag"] == pl.TAG]
-    if main:
-        b = main[0]
+    b = main_bisection(bs)
+    if b:
+        F.extra["panels_ab_from"] = f"bisection lambda = 1, {b['tag']}, t_end = {b['t_end']}"
         for a, side, lab in [(ax[0], "lo", "a"), (ax[1], "hi", "b")]:
             G = b["bracket"][side]
             r = F.get(f"s0.9_G{G}_L1", b["tag"])
@@ -293,9 +302,9 @@ def fig11(F):
             ax[2].plot(float(G), y, "v" if m == "tumbling" else "o", color="C3" if m == "tumbling" else "C0", ms=6)
         if "bracket" not in b:
             continue
-        ax[2].text(float(b["bracket"]["hi"]), y + 0.15, f" λ = {b['lambda']}, {b['tag']}: Gc ∈ [{b['bracket']['lo']}, "
+        ax[2].text(float(b["bracket"]["hi"]), y + 0.15, f" λ = {b['lambda']}, {b['tag']}, γ̇t ≤ {b['t_end']:g}: Gc ∈ [{b['bracket']['lo']}, "
                    f"{b['bracket']['hi']}]" + ("" if b["converged"] else " (not converged)"), fontsize=7)
-        F.extra.setdefault("bisections", {})[f"lambda{b['lambda']}_{b['tag']}"] = b
+        F.extra.setdefault("bisections", {})[f"lambda{b['lambda']}_{b['tag']}_t{b['t_end']:g}"] = b
     ax[2].set_xscale("log")
     ax[2].set_xlabel("G (▼ tumbling, ● swinging; criterion: θ crosses −π/2 after γ̇t = 20)")
     ax[2].set_yticks([])
@@ -309,12 +318,15 @@ def fig12(F):
     f, ax = plt.subplots(1, 4, figsize=(16, 4))
     f.suptitle("Fig. 12: θ against the phase angle δ (75), b/a = 0.9, λ = 1", fontsize=10)
     cases = [("a", "0.05", "swinging (tank-treading)"), ("b", "0.005", "tumbling")]
-    main = [b for b in bisections() if b["lambda"] == "1" and b["tag"] == pl.TAG]
-    if main:
-        cases += [("c", main[0]["bracket"]["lo"], "near the transition, below"),
-                  ("d", main[0]["bracket"]["hi"], "near the transition, above")]
-    for a, (lab, G, what) in zip(ax, cases):
-        r = F.get(f"s0.9_G{G}_L1")
+    cases = [c + (None,) for c in cases]
+    b = main_bisection(bisections())
+    if b:
+        cases += [("c", b["bracket"]["lo"], "near the transition, below", b["tag"]),
+                  ("d", b["bracket"]["hi"], "near the transition, above", b["tag"])]
+    for a, (lab, G, what, tag) in zip(ax, cases):
+        r = F.get(f"s0.9_G{G}_L1", tag)
+        if tag and tag != pl.TAG:
+            what += f" ({tag})"
         if r:
             d = r.col("delta") / math.pi
             th = r.theta / math.pi
