@@ -40,26 +40,11 @@ StokesFFT::StokesFFT(const Grid& g, double alpha, double beta, bool measure)
   fv_.resize(ns);
   fw_.resize(ns);
   fp_.resize(ns);
-  for (int m = 0; m < nxh_; ++m) {
-    const cplx ex = std::polar(1.0, 2 * M_PI * m / g.nx);
-    const cplx gx = (1.0 - std::conj(ex)) / g.hx, dx = (ex - 1.0) / g.hx;  // G backward, D forward difference
-    kx2_.push_back(k2(m, g.nx, g.hx));
-    for (double sg : {-1.0, 1.0}) {  // duplicated per (re, im) lane: (re, re), (-im, im)
-      dxr_.push_back(dx.real());
-      dxs_.push_back(sg * dx.imag());
-      gxr_.push_back(gx.real());
-      gxs_.push_back(sg * gx.imag());
-    }
-  }
-  for (int m = 0; m < g.ny; ++m) {
-    const cplx ey = std::polar(1.0, 2 * M_PI * m / g.ny);
-    const cplx gy = (1.0 - std::conj(ey)) / g.hy, dy = (ey - 1.0) / g.hy;
-    ky2_.push_back(k2(m, g.ny, g.hy));
-    dyr_.push_back(dy.real());
-    dyi_.push_back(dy.imag());
-    gyr_.push_back(gy.real());
-    gyi_.push_back(gy.imag());
-  }
+  for (int m = 0; m < nxh_; ++m) kx2_.push_back(k2(m, g.nx, g.hx));
+  for (int m = 0; m < g.ny; ++m) ky2_.push_back(k2(m, g.ny, g.hy));
+  modes::DifferenceLanes d = modes::difference_lanes(g.nx, g.hx, g.ny, g.hy);
+  dxr_ = std::move(d.dxr), dxs_ = std::move(d.dxs), gxr_ = std::move(d.gxr), gxs_ = std::move(d.gxs);
+  dyr_ = std::move(d.dyr), dyi_ = std::move(d.dyi), gyr_ = std::move(d.gyr), gyi_ = std::move(d.gyi);
   modes::dz_lc_dz_bands(g.nz, g.hz, b0_, b1_, b2_);
 }
 

@@ -1,6 +1,8 @@
 #include "fluid/stokes_modes.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <complex>
 
 #include "fluid/simd_lanes.hpp"
 
@@ -124,6 +126,29 @@ CAPSFLOW_INLINE void row_kernel(const Bands& B, double beta, double s, Factors& 
   }
 }
 }  // namespace
+
+DifferenceLanes difference_lanes(int nx, double hx, int ny, double hy) {
+  DifferenceLanes d;
+  for (int m = 0; m < nx / 2 + 1; ++m) {
+    const std::complex<double> ex = std::polar(1.0, 2 * M_PI * m / nx);
+    const std::complex<double> gx = (1.0 - std::conj(ex)) / hx, dx = (ex - 1.0) / hx;
+    for (double sg : {-1.0, 1.0}) {
+      d.dxr.push_back(dx.real());
+      d.dxs.push_back(sg * dx.imag());
+      d.gxr.push_back(gx.real());
+      d.gxs.push_back(sg * gx.imag());
+    }
+  }
+  for (int m = 0; m < ny; ++m) {
+    const std::complex<double> ey = std::polar(1.0, 2 * M_PI * m / ny);
+    const std::complex<double> gy = (1.0 - std::conj(ey)) / hy, dy = (ey - 1.0) / hy;
+    d.dyr.push_back(dy.real());
+    d.dyi.push_back(dy.imag());
+    d.gyr.push_back(gy.real());
+    d.gyi.push_back(gy.imag());
+  }
+  return d;
+}
 
 void dz_lc_dz_bands(int nz, double h, std::vector<double>& b0, std::vector<double>& b1, std::vector<double>& b2) {
   b0.assign(nz + 2, 0.0);

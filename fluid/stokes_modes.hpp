@@ -24,6 +24,14 @@ struct Bands {
 // by column: b0[l] = B(l,l), b1[l] = B(l+1,l), b2[l] = B(l+2,l); sized nz + 2, zero outside.
 void dz_lc_dz_bands(int nz, double h, std::vector<double>& b0, std::vector<double>& b1, std::vector<double>& b2);
 
+// The horizontal difference operators per Fourier mode (D forward, G backward differences): D_x,
+// G_x per mx duplicated per (re, im) lane as (re, re), (-im, im); D_y, G_y per my.
+struct DifferenceLanes {
+  Field dxr, dxs, gxr, gxs;
+  std::vector<double> dyr, dyi, gyr, gyi;
+};
+DifferenceLanes difference_lanes(int nx, double hx, int ny, double hy);
+
 // Factors of the modes m0..n-1 of one key row my (they depend only on kappa = kx^2 + ky^2).
 struct Factors {
   Field c0, ikap, ks;  // per mode: diagonal of Tc, 1/kappa, kappa s
