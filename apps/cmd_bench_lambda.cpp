@@ -44,6 +44,7 @@ struct Result {
   double lambda = 1, wall = 0, cpu = 0, D = 0, theta = 0, dD = 0, dtheta = 0, per_eval = 0, ratio = 0, ratio_cpu = 0;
   long evaluations = 0, uniform = 0;
   bool steady = false;  // by the run's own criterion (summary.json "steady")
+  bool reference = false;
 };
 
 nlohmann::json run_one(coupling::Scene s, const std::string& dir) {
@@ -74,11 +75,12 @@ void run(const Args& a) {
     std::string name;
     double lambda;
     void (*edit)(coupling::Scene&);
+    bool reference = false;  // the tight-tolerance run the others at its lambda are compared with
   };
   std::vector<Config> cfg = {{"lambda=1", 1.0, [](coupling::Scene&) {}}};
   for (double l : a.lambdas) {
     cfg.push_back({"default", l, [](coupling::Scene&) {}});
-    cfg.push_back({"reference (tol 1e-10)", l, [](coupling::Scene& s) { s.viscous_tol = 1e-10; }});
+    cfg.push_back({"reference (tol 1e-10)", l, [](coupling::Scene& s) { s.viscous_tol = 1e-10; }, true});
     if (a.savings) {
       cfg.push_back({"no warm start", l, [](coupling::Scene& s) { s.viscous_warm = false; }});
       cfg.push_back({"no window", l, [](coupling::Scene& s) { s.window = false; }});
@@ -89,7 +91,7 @@ void run(const Args& a) {
   std::vector<nlohmann::json> last(cfg.size());
   for (int r = 0; r < a.repeats; ++r)
     for (std::size_t i = 0; i < cfg.size(); ++i) {  // interleaved: the load affects every configuration alike
-      if (r > 0 && cfg[i].name.rfind("reference", 0) == 0) continue;  // the references once (accuracy, not time)
+      if (r > 0 && cfg[i].reference) continue;  // the references once (accuracy, not time)
       coupling::Scene s = base;
       s.lambda = cfg[i].lambda;
       cfg[i].edit(s);
@@ -107,6 +109,7 @@ void run(const Args& a) {
     Result q;
     q.config = cfg[i].name;
     q.lambda = cfg[i].lambda;
+    q.reference = cfg[i].reference;
     q.wall = median(walls[i]);
     q.ratio = q.wall / w1;
     q.cpu = median(cpus[i]);
@@ -123,7 +126,7 @@ void run(const Args& a) {
   }
   for (Result& q : out) {  // against the tight reference at the same lambda
     for (const Result& r : out)
-      if (r.lambda == q.lambda && r.config.rfind("reference", 0) == 0) {
+      if (r.lambda == q.lambda && r.reference) {
         q.dD = q.D - r.D;
         q.dtheta = q.theta - r.theta;
       }
