@@ -2,7 +2,12 @@
 // manufactured forcing so each run also reports its error): median time per solve (Stokes) or per
 // step (paper's scheme), setup time, solver-owned memory (plans' buffers, factorisations, work
 // fields), and the ratio to the FFTs alone (the floor: the 7 batched 2D FFTs of one Stokes solve).
+// For `stokes` also: io_floor, the same 7 FFTs reading the solve's force and writing its velocity
+// and pressure fields (the floor reuses one real buffer, so it leaves out the memory traffic of a
+// solve's input and output), and u-only, the velocity-only solve the capsule runs use.
 //   stokes        exact uniform-viscosity Stokes solve (FFT + per-mode pressure elimination)
+//   stokes-direct the same with the inverse FFTs written straight to the output fields (before the
+//                 streamed stores: the side-by-side comparison)
 //   stokes-unsteady  the same at alpha = rho/dt = 1e3, beta = mu/2 (a Crank–Nicolson step's solve)
 //   stokes-banded the reference solve it replaced (coupled banded LU per mode); diff_ref: max
 //                 |u - u_banded| / max |u_banded| against the stokes solve in the same run
@@ -17,6 +22,7 @@
 //   poisson       the projection's Poisson solve, DCT in z vs tridiagonal per mode
 //
 //   capsflow bench fluid --n 32,64 --scheme stokes --threads 1,2
+//   capsflow bench fluid --n 64 --scheme stokes,stokes-direct --threads 1 --kernels baseline
 //   capsflow bench fluid --n 32,64,96,128 --json --out verification/results/fluid
 #include <algorithm>
 #include <cmath>
@@ -35,6 +41,7 @@
 #include "fluid/poisson.hpp"
 #include "fluid/projection.hpp"
 #include "fluid/stokes_banded.hpp"
+#include "fluid/stokes_modes.hpp"
 #include "fluid/stokes_varmu.hpp"
 #include "fluid/stokes_window.hpp"
 #include "fluid/threads.hpp"
@@ -55,13 +62,13 @@ struct Args {
   double lambda = 5.0;
   int steady_max = 32;
   bool json = false;
-  std::string out;
+  std::string out, kernels = "best";
 };
 
 struct Row {
   std::string scheme;
   int n = 0, threads = 1, iterations = 0, solves = 0;
-  double rel_residual = 0, ratio_window = 0;
+  double rel_residual = 0, ratio_window = 0, io_floor_ms = 0, u_only_ms = 0;
   double setup_s = 0, time_ms = 0, floor_ms = 0, ratio_floor = 0, ratio_uniform = 0, error = 0, memory_mb = 0;
   double steady_s = 0;  // paper: time to steady state (0: not measured)
   double diff_ref = 0;  // stokes-banded: relative difference to StokesFFT
@@ -187,7 +194,7 @@ std::vector<Row> bench_one(const Args& a, const std::string& scheme, int n, int 
   fluid::set_threads(threads);
   const fluid::Grid g(n, n, n, 1.0, 1.0, 1.0);
   const fluid::Walls walls = fluid::Walls::shear(1.0, g);
-  const bool uniform = scheme == "stokes" || scheme == "stokes-unsteady" || scheme == "stokes-banded";
+  const bool uniform = scheme == "stokes" || scheme == "stokes-unsteady" || scheme == "stokes-banded" || scheme == "stokes-direct";
   const double lambda = uniform ? 1.0 : a.lambda;
   fluid::Manufactured m{g, 1.0, lambda, 1.0, 0.0, 0.0, 1.0};
   fluid::MacField f, u;
@@ -211,12 +218,30 @@ std::vector<Row> bench_one(const Args& a, const std::string& scheme, int n, int 
     r.time_ms = 1e3 * median(tsol);
     r.floor_ms = 1e3 * median(tf);
   };
-  if (scheme == "stokes" || scheme == "stokes-unsteady") {
+  if (scheme == "stokes" || scheme == "stokes-unsteady" || scheme == "stokes-direct") {
     const bool unsteady = scheme == "stokes-unsteady";
+    struct Restore {
+      ~Restore() { fluid::use_streamed_output(true); }
+    } restore;
+    fluid::use_streamed_output(scheme != "stokes-direct");
     fluid::StokesFFT s(g, unsteady ? 1e3 : 0.0, unsteady ? 0.5 : 1.0);
     r.setup_s = ts.seconds();
     solve_and_floor(s);
-    if (!unsteady) r.error = m.velocity_error(u);
+    if (!unsteady) {
+      r.error = m.velocity_error(u);
+      std::vector<double> tu, tio;  // velocity-only solve and the io floor, alternately
+      fluid::MacField uo, ui;
+      fluid::Field pi;
+      s.solve_velocity(f, uo, walls);
+      for (int i = 0; i < a.repeats; ++i) {
+        Timer t;
+        s.solve_velocity(f, uo, walls);
+        tu.push_back(t.seconds());
+        tio.push_back(s.fft_io_seconds(f, ui, pi, 1));
+      }
+      r.u_only_ms = 1e3 * median(tu);
+      r.io_floor_ms = 1e3 * median(tio);
+    }
     r.ratio_uniform = 1;
     r.memory_mb = s.memory_bytes() / 1048576.0;
   } else if (scheme == "stokes-banded") {
@@ -298,9 +323,10 @@ std::vector<Row> bench_one(const Args& a, const std::string& scheme, int n, int 
 }
 
 void run(const Args& a) {
+  fluid::modes::use_baseline_kernels(a.kernels == "baseline");
   std::vector<Row> all;
   if (!a.json)
-    std::cout << "scheme             N  thr  setup[s]  time[ms]  floor[ms]  /floor  /uniform  /window  iters solves  rel.res    error      mem[MB]  steady[s]  diff_ref\n";
+    std::cout << "scheme             N  thr  setup[s]  time[ms]  floor[ms]  /floor  /uniform  /window  iters solves  rel.res    error      mem[MB]  steady[s]  diff_ref  io_floor[ms]  /io  u-only[ms]\n";
   for (const auto& s : a.schemes)
     for (int n : a.n)
       for (int t : a.threads)
@@ -314,21 +340,22 @@ void run(const Args& a) {
                     << std::setw(7) << r.solves << std::scientific << std::setprecision(2) << std::setw(11) << r.rel_residual
                     << std::setw(11) << r.error << std::fixed << std::setprecision(1)
                     << std::setw(9) << r.memory_mb << std::setprecision(2) << std::setw(11) << r.steady_s
-                    << std::scientific << std::setprecision(2) << std::setw(10) << r.diff_ref << std::defaultfloat
-                    << std::endl;
+                    << std::scientific << std::setprecision(2) << std::setw(10) << r.diff_ref << std::fixed
+                    << std::setw(14) << r.io_floor_ms << std::setw(6) << (r.io_floor_ms > 0 ? r.time_ms / r.io_floor_ms : 0.0)
+                    << std::setw(12) << r.u_only_ms << std::defaultfloat << std::endl;
         }
   nlohmann::json j = nlohmann::json::array();
   std::ostringstream csv;
-  csv << "scheme,n,threads,lambda,setup_s,time_ms,fft_floor_ms,ratio_floor,ratio_uniform,ratio_window,iterations,uniform_solves,rel_residual,error,memory_mb,steady_s,diff_ref\n";
+  csv << "scheme,n,threads,lambda,setup_s,time_ms,fft_floor_ms,ratio_floor,ratio_uniform,ratio_window,iterations,uniform_solves,rel_residual,error,memory_mb,steady_s,diff_ref,io_floor_ms,u_only_ms\n";
   for (const Row& r : all) {
     j.push_back({{"scheme", r.scheme}, {"n", r.n}, {"threads", r.threads}, {"setup_s", r.setup_s}, {"time_ms", r.time_ms},
                  {"uniform_solves", r.solves}, {"rel_residual", r.rel_residual}, {"ratio_window", r.ratio_window}, {"lambda", a.lambda},
                  {"fft_floor_ms", r.floor_ms}, {"ratio_floor", r.ratio_floor}, {"ratio_uniform", r.ratio_uniform},
                  {"iterations", r.iterations}, {"error", r.error}, {"memory_mb", r.memory_mb}, {"steady_s", r.steady_s},
-                 {"diff_ref", r.diff_ref}});
+                 {"diff_ref", r.diff_ref}, {"io_floor_ms", r.io_floor_ms}, {"u_only_ms", r.u_only_ms}});
     csv << r.scheme << ',' << r.n << ',' << r.threads << ',' << a.lambda << ',' << r.setup_s << ',' << r.time_ms << ','
         << r.floor_ms << ',' << r.ratio_floor << ',' << r.ratio_uniform << ',' << r.ratio_window << ',' << r.iterations << ','
-        << r.solves << ',' << r.rel_residual << ',' << r.error << ',' << r.memory_mb << ',' << r.steady_s << ',' << r.diff_ref << '\n';
+        << r.solves << ',' << r.rel_residual << ',' << r.error << ',' << r.memory_mb << ',' << r.steady_s << ',' << r.diff_ref << ',' << r.io_floor_ms << ',' << r.u_only_ms << '\n';
   }
   if (a.json) std::cout << j.dump(2) << "\n";
   if (!a.out.empty()) {
@@ -342,11 +369,13 @@ RegisterCommand reg("bench fluid", "fluid solver run times vs N (Stokes FFT, var
                     [](CLI::App& sub) {
                       static Args a;
                       sub.add_option("--n", a.n, "grid sizes N (N^3 cells)")->check(CLI::Range(8, 512))->delimiter(',');
-                      sub.add_option("--scheme", a.schemes, "stokes, stokes-unsteady, stokes-banded, stokes-varmu (capsule), stokes-varmu-mms (manufactured), paper, poisson")->delimiter(',');
+                      sub.add_option("--scheme", a.schemes, "stokes, stokes-direct, stokes-unsteady, stokes-banded, stokes-varmu (capsule), stokes-varmu-mms (manufactured), paper, poisson")->delimiter(',');
                       sub.add_option("--threads", a.threads, "thread counts")->check(CLI::Range(1, 256))->delimiter(',');
                       sub.add_option("--repeats", a.repeats, "timed repeats (median)")->check(CLI::Range(1, 100000));
                       sub.add_option("--lambda", a.lambda, "viscosity ratio for stokes-varmu and paper")->check(option_checks::range(0, 1e4, true));
                       sub.add_option("--steady-max", a.steady_max, "largest N for the paper scheme's time to steady state")->check(CLI::NonNegativeNumber);
+                      sub.add_option("--kernels", a.kernels, "mode kernels: best (AVX2 where the CPU has it) or baseline")
+                          ->check(CLI::IsMember({"best", "baseline"}))->capture_default_str();
                       sub.add_flag("--json", a.json, "print JSON");
                       sub.add_option("--out", a.out, "directory for bench_fluid.csv and bench_fluid.json");
                       sub.callback([] { run(a); });

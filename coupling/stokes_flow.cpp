@@ -76,7 +76,7 @@ void SteadyStokesFlow::solve(const fluid::MacField& f, double, fluid::MacField& 
                                   " iterations, residual " + std::to_string(r.rel_residual) + ")");
   } else if (wk1_ > 0) {
     ++uniform_solves_;
-    win_->solve(f, u, p_);
+    win_->solve_velocity(f, u);  // the coupling needs no pressure
     if (background) {  // + the Couette flow of the walls (the exact solution for f = 0)
       const std::size_t plane = g_.plane();
       for (int k = wk0_; k < wk1_; ++k) {
@@ -86,7 +86,7 @@ void SteadyStokesFlow::solve(const fluid::MacField& f, double, fluid::MacField& 
     }
   } else {
     ++uniform_solves_;
-    fft_.solve(f, u, p_, walls);
+    fft_.solve_velocity(f, u, walls);
   }
 }
 

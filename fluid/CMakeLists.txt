@@ -12,6 +12,9 @@ endif()
 capsflow_add_module(fluid SOURCES ${FLUID_SOURCES} HEADERS ${FLUID_HEADERS} DEPS ${FLUID_DEPS})
 # complex products without the C99 inf/NaN recovery branch (our values are finite)
 target_compile_options(capsflow_fluid PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fcx-limited-range>)
+# the mode kernels are built for two instruction sets and must agree bit for bit: no FMA contraction
+# whatever -march says (CAPSFLOW_NATIVE)
+set_source_files_properties(stokes_modes.cpp stokes_window_modes.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 capsflow_add_tests(fluid_unit LABEL unit
   SOURCES tests/test_stokes_fft.cpp tests/test_grid_operators.cpp tests/test_solvers.cpp

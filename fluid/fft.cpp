@@ -4,7 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <mutex>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "common/error.hpp"
 
@@ -14,7 +20,11 @@ namespace capsflow::fluid {
 
 namespace {
 int g_threads = 1;
+bool g_stream = true;
 }
+
+void use_streamed_output(bool on) { g_stream = on; }
+bool streamed_output() { return g_stream; }
 
 std::mutex& fftw_planner_mutex() {
   static std::mutex m;
@@ -89,6 +99,15 @@ void PlaneFFT::backward_chunk(int c, cplx* in, double* out) const {
                        out + k * nx_ * ny_);
 }
 
+void PlaneFFT::backward_chunk(int c, cplx* in, double* out, double* scratch) const {
+  if (!g_stream) return backward_chunk(c, in, out);
+  const std::size_t k = std::size_t(c) * chunk_;
+  const int m = c + 1 == chunks() ? planes_ - c * chunk_ : chunk_;
+  fftw_execute_dft_c2r(static_cast<fftw_plan>(cbwd_[c + 1 == chunks()]), reinterpret_cast<fftw_complex*>(in + k * ny_ * nxh_),
+                       scratch);
+  stream_copy(out + k * nx_ * ny_, scratch, std::size_t(m) * nx_ * ny_);
+}
+
 PlanePairFFT::PlanePairFFT(const Grid& g, bool measure) : nx_(g.nx), ny_(g.ny), nxh_(g.nx / 2 + 1) {
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());
   fftw_setup_threads();
@@ -120,6 +139,12 @@ void PlanePairFFT::forward(int m, const double* in, cplx* out) const {
 
 void PlanePairFFT::backward(int m, cplx* in, double* out) const {
   fftw_execute_dft_c2r(static_cast<fftw_plan>(bwd_[m - 1]), reinterpret_cast<fftw_complex*>(in), out);
+}
+
+void PlanePairFFT::backward(int m, cplx* in, double* out, double* scratch) const {
+  if (!g_stream) return backward(m, in, out);
+  fftw_execute_dft_c2r(static_cast<fftw_plan>(bwd_[m - 1]), reinterpret_cast<fftw_complex*>(in), scratch);
+  stream_copy(out, scratch, std::size_t(m) * real_plane());
 }
 
 PlaneRowsFFT::PlaneRowsFFT(const Grid& g, bool measure)
@@ -191,6 +216,24 @@ void PlaneRowsFFT::backward(int m, cplx* in, double* out) const {
   auto* c = reinterpret_cast<fftw_complex*>(in);
   fftw_execute_dft(static_cast<fftw_plan>(yb_[m - 1]), c, c);
   fftw_execute_dft_c2r(static_cast<fftw_plan>(xb_[m - 1]), c + std::size_t(out0_) * nxh_, out + std::size_t(out0_) * nx_);
+}
+
+void stream_copy(double* dst, const double* src, std::size_t n) {
+#if defined(__SSE2__)
+  if ((reinterpret_cast<std::uintptr_t>(dst) | reinterpret_cast<std::uintptr_t>(src)) % 16 == 0) {
+    std::size_t i = 0;
+    for (; i + 8 <= n; i += 8) {
+      _mm_stream_pd(dst + i, _mm_load_pd(src + i));
+      _mm_stream_pd(dst + i + 2, _mm_load_pd(src + i + 2));
+      _mm_stream_pd(dst + i + 4, _mm_load_pd(src + i + 4));
+      _mm_stream_pd(dst + i + 6, _mm_load_pd(src + i + 6));
+    }
+    for (; i < n; ++i) dst[i] = src[i];
+    _mm_sfence();  // the streamed stores are visible before anyone reads dst
+    return;
+  }
+#endif
+  std::memcpy(dst, src, n * sizeof(double));
 }
 
 bool all_zero(const double* b, const double* e) {

@@ -35,6 +35,11 @@ public:
   int chunks() const { return chunk_ > 0 ? (planes_ + chunk_ - 1) / chunk_ : 0; }
   void forward_chunk(int c, const double* in, cplx* out) const;
   void backward_chunk(int c, cplx* in, double* out) const;
+  // The same through `scratch` (chunk planes of reals, 64-byte aligned), then streamed to out with
+  // non-temporal stores: the output's cache lines are not read first (the solves are bound by
+  // memory traffic; measured 1.1-1.2x on a solve's seven FFTs at 64^3-128^3). Bitwise the same.
+  void backward_chunk(int c, cplx* in, double* out, double* scratch) const;
+  std::size_t chunk_reals() const { return std::size_t(chunk_) * nx_ * ny_; }
 
 private:
   int nx_, ny_, nxh_, planes_, chunk_;
@@ -58,6 +63,8 @@ public:
   std::size_t spectral_plane() const { return std::size_t(ny_) * nxh_; }
   void forward(int m, const double* in, cplx* out) const;  // m = 1 or 2 planes
   void backward(int m, cplx* in, double* out) const;       // in destroyed; times nx*ny
+  // Through `scratch` (two planes of reals, 64-byte aligned), then streamed to out (as PlaneFFT).
+  void backward(int m, cplx* in, double* out, double* scratch) const;
 
 private:
   int nx_, ny_, nxh_;
@@ -91,6 +98,14 @@ private:
   void* xf_[2] = {nullptr, nullptr};  // x-transforms of the rows
   void* xb_[2] = {nullptr, nullptr};
 };
+
+// Off: the backward transforms with a scratch write straight to their output as before (for
+// side-by-side benchmarks; results are bitwise the same either way). On by default.
+void use_streamed_output(bool on);
+bool streamed_output();
+
+// dst[0..n) = src[0..n) with non-temporal stores where both are 16-byte aligned (else a copy).
+void stream_copy(double* dst, const double* src, std::size_t n);
 
 // True if every value in [b, e) is zero (NaN counts as non-zero).
 bool all_zero(const double* b, const double* e);

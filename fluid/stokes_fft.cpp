@@ -56,6 +56,7 @@ void StokesFFT::set_coefficients(double alpha, double beta) {
 std::size_t StokesFFT::memory_bytes() const {
   std::size_t b = 4 * fu_.size() * sizeof(cplx) + fq_.size() * sizeof(cplx);
   for (const auto& w : work_) b += w.bytes();
+  for (const auto& x : scratch_) b += x.size() * sizeof(double);
   return b;
 }
 
@@ -109,17 +110,19 @@ void StokesFFT::forward_chunk(int c, const double* in, CField& out) const {
 // One parallel region per solve: the 2D FFTs in chunks of planes (the same plans on every thread
 // count), the row pairs, the inverse FFTs; the mode (0,0) with the row pair 0. Dynamic schedules:
 // on a shared machine a thread that loses its core leaves its remaining chunks to the other.
-void StokesFFT::solve(const MacField& f, MacField& u, Field& p, const Walls& walls, const Field* q) {
+void StokesFFT::run(const MacField& f, MacField& u, Field* p, const Walls& walls, const Field* q) {
   const profile::Scope prof(profile::kFluid);
   const Grid& g = g_;
   if (u.u.size() != g.size(Comp::U)) u = MacField(g);
-  p.resize(g.cells());
+  if (p) p->resize(g.cells());
   if (q) fq_.resize(fu_.size());
   const double s = 1.0 / (double(g.nx) * g.ny);  // FFTW's normalisation, applied in the mode solves
   const int T = threads(), npairs = g.ny / 2 + 1, nz = g.nz, nc = fft_.chunks();
   if (int(work_.size()) < T) work_.resize(T);
   for (int i = 0; i < T; ++i)
     if (work_[i].bz.size() != std::size_t(2 * nz) * nxh_) work_[i].resize(nz, nxh_);
+  if (int(scratch_.size()) < T) scratch_.resize(T);
+  for (int i = 0; i < T; ++i) scratch_[i].resize(fft_.chunk_reals());
   const modes::Bands bands{nz,          nxh_,        1 / g.hz,    kx2_.data(), b0_.data(), b1_.data(),
                            b2_.data(),  dxr_.data(), dxs_.data(), gxr_.data(), gxs_.data()};
   const std::size_t plane = 2 * std::size_t(g.ny) * nxh_;  // in doubles
@@ -131,6 +134,7 @@ void StokesFFT::solve(const MacField& f, MacField& u, Field& p, const Walls& wal
     id = omp_get_thread_num();
 #endif
     modes::Factors& F = work_[id];
+    double* scratch = scratch_[id].data();
 #pragma omp for schedule(dynamic, 1)
     for (int c = 0; c < nc; ++c) {
       forward_chunk(c, f.u.data(), fu_);
@@ -152,10 +156,10 @@ void StokesFFT::solve(const MacField& f, MacField& u, Field& p, const Walls& wal
     }
 #pragma omp for schedule(dynamic, 1)
     for (int c = 0; c < nc; ++c) {
-      fft_.backward_chunk(c, fu_.data(), u.u.data());
-      fft_.backward_chunk(c, fv_.data(), u.v.data());
-      fft_.backward_chunk(c, fw_.data(), u.w.data());
-      fft_.backward_chunk(c, fp_.data(), p.data());
+      fft_.backward_chunk(c, fu_.data(), u.u.data(), scratch);
+      fft_.backward_chunk(c, fv_.data(), u.v.data(), scratch);
+      fft_.backward_chunk(c, fw_.data(), u.w.data(), scratch);
+      if (p) fft_.backward_chunk(c, fp_.data(), p->data(), scratch);
     }
   }
   const std::size_t nc3 = g.cells();
@@ -197,6 +201,37 @@ double StokesFFT::fft_floor_seconds(int repeats) {
     }
   });
   return std::min(batch, chunked);
+}
+
+double StokesFFT::fft_io_seconds(const MacField& f, MacField& u, Field& p, int repeats) {
+  if (u.u.size() != g_.size(Comp::U)) u = MacField(g_);
+  p.resize(g_.cells());
+  const int nc = fft_.chunks(), T = threads();
+  if (int(scratch_.size()) < T) scratch_.resize(T);
+  for (int i = 0; i < T; ++i) scratch_[i].resize(fft_.chunk_reals());
+  return median_seconds(repeats, [&] {
+#pragma omp parallel num_threads(T)
+    {
+      int id = 0;
+#ifdef _OPENMP
+      id = omp_get_thread_num();
+#endif
+      double* scratch = scratch_[id].data();
+#pragma omp for schedule(dynamic, 1)
+      for (int c = 0; c < nc; ++c) {
+        fft_.forward_chunk(c, f.u.data(), fu_.data());
+        fft_.forward_chunk(c, f.v.data(), fv_.data());
+        fft_.forward_chunk(c, f.w.data(), fw_.data());
+      }
+#pragma omp for schedule(dynamic, 1)
+      for (int c = 0; c < nc; ++c) {  // as the solve does them (streamed or not)
+        fft_.backward_chunk(c, fu_.data(), u.u.data(), scratch);
+        fft_.backward_chunk(c, fv_.data(), u.v.data(), scratch);
+        fft_.backward_chunk(c, fw_.data(), u.w.data(), scratch);
+        fft_.backward_chunk(c, fp_.data(), p.data(), scratch);
+      }
+    }
+  });
 }
 
 }  // namespace capsflow::fluid

@@ -22,16 +22,26 @@ public:
   // Nothing is stored per mode, so a change of (alpha, beta) costs nothing.
   void set_coefficients(double alpha, double beta);
   // p is returned with zero mean. q (optional, cell-centred) must have zero mean.
-  void solve(const MacField& f, MacField& u, Field& p, const Walls& walls = {}, const Field* q = nullptr);
+  void solve(const MacField& f, MacField& u, Field& p, const Walls& walls = {}, const Field* q = nullptr) {
+    run(f, u, &p, walls, q);
+  }
+  // The velocity only (the pressure's inverse FFT skipped): u bit for bit as solve() gives it.
+  void solve_velocity(const MacField& f, MacField& u, const Walls& walls = {}, const Field* q = nullptr) {
+    run(f, u, nullptr, walls, q);
+  }
 
   const Grid& grid() const { return g_; }
   double alpha() const { return alpha_; }
   double beta() const { return beta_; }
   // Time of the 7 FFTs of one solve alone (the floor), measured on the solver's own buffers.
   double fft_floor_seconds(int repeats = 5);
+  // The same 7 FFTs reading f and writing u, p as a solve does them (distinct fields, so the
+  // memory traffic of a solve's input and output is in it; the floor above reuses one real buffer).
+  double fft_io_seconds(const MacField& f, MacField& u, Field& p, int repeats = 5);
   std::size_t memory_bytes() const;
 
 private:
+  void run(const MacField& f, MacField& u, Field* p, const Walls& walls, const Field* q);
   void forward_chunk(int c, const double* in, CField& out) const;
   void solve_mode0(const Walls& walls, double scale, bool has_q);
 
@@ -40,6 +50,7 @@ private:
   PlaneFFT fft_;
   int nxh_;
   CField fu_, fv_, fw_, fp_, fq_;
+  std::vector<Field> scratch_;  // per thread: one chunk of reals for the streamed inverse FFTs
   std::vector<double> kx2_, ky2_;        // k^2 of the 3-point second difference per mx, my
   Field dxr_, dxs_, gxr_, gxs_;           // D_x, G_x per mx as (re, re), (-im, im)
   std::vector<double> dyr_, dyi_, gyr_, gyi_;  // D_y, G_y per my

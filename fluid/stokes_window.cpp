@@ -63,6 +63,7 @@ std::size_t StokesWindow::memory_bytes() const {
   std::size_t b = (su_.size() + sv_.size() + sw_.size() + sp_.size()) * sizeof(cplx);
   for (const auto& k : keys_) b += k.bytes();
   for (const auto& w : work_) b += w.size() * sizeof(double);
+  for (const auto& w : scratch_) b += w.size() * sizeof(double);
   return b;
 }
 
@@ -214,18 +215,20 @@ void StokesWindow::solve_mode0(double s) {
 // One parallel region per solve, as StokesFFT: the window's plane FFTs in chunks of two planes (the
 // same plans whatever thread runs a chunk), the row pairs, the inverse FFTs. A chunk of zero force
 // has a zero transform. The result does not depend on the thread count.
-void StokesWindow::solve(const MacField& f, MacField& u, Field& p, int fk0, int fk1, bool rows) {
+void StokesWindow::run(const MacField& f, MacField& u, Field* p, int fk0, int fk1, bool rows) {
   if (!has_window()) throw Error("fluid::StokesWindow: no window set");
   if (rows && !rows_.ready()) throw Error("fluid::StokesWindow: solve on rows before set_rows");
   const Grid& g = g_;
   const int nz = g.nz, nw = k1_ - k0_, ny = g.ny, n2 = 2 * nxh_, nkeys = ny / 2 + 1;
   const std::size_t pr = g.plane(), ps = fft_.spectral_plane(), off = std::size_t(k0_) * pr;
   if (u.u.size() != g.size(Comp::U)) u = MacField(g);
-  if (p.size() != g.cells()) p.assign(g.cells(), 0.0);
+  if (p && p->size() != g.cells()) p->assign(g.cells(), 0.0);
   const int T = threads(), nc = (nw + 2) / 2;  // chunks of the nw + 1 face planes (and nw cell planes)
   if (int(work_.size()) < T) work_.resize(std::size_t(T));
   for (int i = 0; i < T; ++i)
     if (work_[std::size_t(i)].size() != std::size_t(nw + 2) * n2) work_[std::size_t(i)].assign(std::size_t(nw + 2) * n2, 0.0);
+  if (int(scratch_.size()) < T) scratch_.resize(std::size_t(T));
+  for (int i = 0; i < T; ++i) scratch_[std::size_t(i)].resize(2 * pr);
   const double s = 1.0 / (double(g.nx) * ny);
   const window_modes::Shape S{nw,           nxh_,        k0_ == 0 ? 1 : 0, k1_ == nz ? nw - 1 : nw, k0_ == 0,
                               k1_ == nz,    1 / g.hz,    -mu_ / (g.hz * g.hz), s, dxr_.data(), dxs_.data(),
@@ -260,6 +263,7 @@ void StokesWindow::solve(const MacField& f, MacField& u, Field& p, int fk0, int 
     id = omp_get_thread_num();
 #endif
     double* work = work_[std::size_t(id)].data();
+    double* scratch = scratch_[std::size_t(id)].data();
 #pragma omp for schedule(dynamic, 1)
     for (int c = 0; c < nc; ++c) {
       const int j = 2 * c, mf = std::min(2, nw + 1 - j), mc = std::min(2, nw - j);
@@ -285,11 +289,11 @@ void StokesWindow::solve(const MacField& f, MacField& u, Field& p, int fk0, int 
         if (rows)
           rows_.backward(m, in, out);
         else
-          fft_.backward(m, in, out);
+          fft_.backward(m, in, out, scratch);
       };
       backward(mc, su_.data() + j * ps, u.u.data() + off + j * pr);
       backward(mc, sv_.data() + j * ps, u.v.data() + off + j * pr);
-      backward(mc, sp_.data() + j * ps, p.data() + off + j * pr);
+      if (p) backward(mc, sp_.data() + j * ps, p->data() + off + j * pr);
       backward(mf, sw_.data() + j * ps, u.w.data() + off + j * pr);
     }
   }

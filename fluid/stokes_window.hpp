@@ -44,7 +44,13 @@ public:
   // fk0..fk1 (w) of the window; other planes are not read, and no plane is scanned for zeros.
   // With rows (after set_rows) f is read on the rows in0..in1-1 only (it must vanish on the others)
   // and u, p are written on the rows out0..out1-1 only (the others are left as they were).
-  void solve(const MacField& f, MacField& u, Field& p, int fk0 = 0, int fk1 = 0, bool rows = false);
+  void solve(const MacField& f, MacField& u, Field& p, int fk0 = 0, int fk1 = 0, bool rows = false) {
+    run(f, u, &p, fk0, fk1, rows);
+  }
+  // The velocity only (the pressure's inverse FFTs skipped): u bit for bit as solve() gives it.
+  void solve_velocity(const MacField& f, MacField& u, int fk0 = 0, int fk1 = 0, bool rows = false) {
+    run(f, u, nullptr, fk0, fk1, rows);
+  }
   // Rows (y) for solve(..., rows = true); makes FFT plans if they changed. nx must be even.
   void set_rows(int in0, int in1, int out0, int out1) { rows_.set_rows(in0, in1, out0, out1); }
   // The discrete Couette flow of the walls on the window's planes (u linear in z, v = w = p = 0).
@@ -54,6 +60,7 @@ public:
   std::size_t memory_bytes() const;
 
 private:
+  void run(const MacField& f, MacField& u, Field* p, int fk0, int fk1, bool rows);
   void factorise();
   void factorise_key(int key, window_modes::KeyFactors& F) const;
   void thomas_factors(double c0, double c1, std::vector<double>& tw, std::vector<double>& tib) const;
@@ -70,7 +77,8 @@ private:
   Field dxr_, dxs_, gxr_, gxs_;                 // D_x, G_x per mx as (re, re), (-im, im)
   std::vector<double> dyr_, dyi_, gyr_, gyi_;   // D_y, G_y per my
   CField su_, sv_, sw_, sp_;
-  std::vector<Field> work_;  // per thread: b = Dz w of one row
+  std::vector<Field> work_;     // per thread: b = Dz w of one row
+  std::vector<Field> scratch_;  // per thread: two planes of reals for the streamed inverse FFTs
   double setup_s_ = 0;
 };
 

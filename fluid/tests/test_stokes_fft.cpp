@@ -270,3 +270,28 @@ TEST_CASE("stokes window on rows: a force on a band of rows gives the full solve
     CHECK(pw[g.idx(0, out0 - 1, k0)] == 123.0);
   }
 }
+
+TEST_CASE("stokes_fft, stokes window: the velocity-only solves give the full solves' velocity bit for bit") {
+  const Grid g(12, 10, 14, 1.0, 0.9, 1.2);
+  const MacField f = random_force(g, 5);
+  const Walls walls{0.4, -0.1};
+  StokesFFT full(g, 1.5, 0.6, false);
+  MacField u0, u1;
+  Field p;
+  full.solve(f, u0, p, walls);
+  full.solve_velocity(f, u1, walls);
+  for (int c = 0; c < 3; ++c) CHECK(u0[c] == u1[c]);
+  MacField fw = f;
+  const std::size_t pl = g.plane();
+  for (int c = 0; c < 3; ++c)  // the window's force only
+    for (std::size_t n = 0; n < fw[c].size(); ++n) {
+      const int k = int(n / pl);
+      if (k < 4 || k > (c == 2 ? 9 : 8)) fw[c][n] = 0.0;
+    }
+  StokesWindow win(g, 0.8, false);
+  win.set_window(4, 9);
+  MacField w0(g), w1(g);
+  win.solve(fw, w0, p);
+  win.solve_velocity(fw, w1);
+  for (int c = 0; c < 3; ++c) CHECK(w0[c] == w1[c]);
+}
