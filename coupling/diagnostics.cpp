@@ -96,7 +96,7 @@ CapsuleReport CapsuleDiagnostics::measure(const Points& x, bool quality) const {
   r.alpha = tank_treading_angle(x.row(marker_).transpose(), p.centroid);
   if (quality) {
     r.has_quality = true;
-    r.quality = meshes::inspect_mesh(m);
+    r.quality = meshes::element_quality(m);  // the topology is the reference mesh's (checked at setup)
   }
   return r;
 }

@@ -7,10 +7,14 @@ if(CAPSFLOW_WITH_GMSH)
   list(APPEND MESHES_SOURCES gmsh_io.cpp)
   list(APPEND MESHES_HEADERS gmsh_io.hpp)
 endif()
+set(MESHES_DEPS capsflow::common Eigen3::Eigen)
+if(TARGET OpenMP::OpenMP_CXX)
+  list(APPEND MESHES_DEPS OpenMP::OpenMP_CXX)  # geometry's quadrature points (deterministic sums)
+endif()
 capsflow_add_module(meshes
   SOURCES ${MESHES_SOURCES}
   HEADERS ${MESHES_HEADERS}
-  DEPS capsflow::common Eigen3::Eigen)
+  DEPS ${MESHES_DEPS})
 
 if(CAPSFLOW_WITH_GMSH)
   # gmsh stays private: only gmsh_io.cpp includes gmsh.h.

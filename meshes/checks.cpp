@@ -150,25 +150,32 @@ void check_nodes(const SurfaceMesh& m, const Topology& t, MeshReport& r) {
                        " duplicate node(s) (same position as another): " + list(dup));
 }
 
+// Per element in parallel (large meshes), then reduced in element order: the same report on any
+// number of threads (the reductions are min / max and ordered lists).
 void check_elements(const SurfaceMesh& m, MeshReport& r) {
   const P2Basis basis;
   std::vector<P2Values> pts;
   for (const auto& q : triangle_rule(4).points) pts.push_back(basis.eval(q.xi1, q.xi2));
   for (int I = 0; I < 3; ++I) pts.push_back(basis.eval(basis.node(I).x(), basis.node(I).y()));  // corners too
-  std::vector<int> degenerate, inverted;
-  r.min_jacobian_ratio = m.num_elements() ? 1e300 : 0;
-  double min_angle = 180, max_angle = 0, max_aspect = 0, min_edge = 1e300, max_edge = 0;
-  for (int e = 0; e < m.num_elements(); ++e) {
+  struct Element {
+    int state = 0;  // 0 sound, 1 degenerate, 2 inverted
+    double jac = 1e300, min_angle = 180, max_angle = 0, aspect = 0, lmin = 0, lmax = 0;
+  };
+  const int ne = m.num_elements();
+  std::vector<Element> el(static_cast<std::size_t>(ne));
+  constexpr int kParallelMinElements = 2000;  // below, a parallel region costs more than it saves
+#pragma omp parallel for schedule(static) if (ne >= kParallelMinElements)
+  for (int e = 0; e < ne; ++e) {
+    Element& E = el[static_cast<std::size_t>(e)];
     const Eigen::Matrix<double, 6, 3> X = m.element_nodes(e);
     const V3 p0 = X.row(0), p1 = X.row(1), p2 = X.row(2);
     const V3 nflat = (p1 - p0).cross(p2 - p0);  // twice the flat area, along the flat normal
     const double l[3] = {(p1 - p0).norm(), (p2 - p1).norm(), (p0 - p2).norm()};
-    const double lmax = std::max({l[0], l[1], l[2]}), lmin = std::min({l[0], l[1], l[2]});
-    min_edge = std::min(min_edge, lmin);
-    max_edge = std::max(max_edge, lmax);
+    E.lmax = std::max({l[0], l[1], l[2]});
+    E.lmin = std::min({l[0], l[1], l[2]});
     const double area2 = nflat.norm();
-    if (!(area2 > 1e-10 * lmax * lmax)) {
-      degenerate.push_back(e);
+    if (!(area2 > 1e-10 * E.lmax * E.lmax)) {
+      E.state = 1;
       continue;
     }
     const V3 nhat = nflat / area2;
@@ -178,9 +185,9 @@ void check_elements(const SurfaceMesh& m, MeshReport& r) {
         a1 += v.dN[0][I] * X.row(I).transpose();
         a2 += v.dN[1][I] * X.row(I).transpose();
       }
-      r.min_jacobian_ratio = std::min(r.min_jacobian_ratio, a1.cross(a2).dot(nhat) / area2);
+      E.jac = std::min(E.jac, a1.cross(a2).dot(nhat) / area2);
       if (a1.cross(a2).dot(nhat) <= 0) {
-        inverted.push_back(e);
+        E.state = 2;
         break;
       }
     }
@@ -189,11 +196,28 @@ void check_elements(const SurfaceMesh& m, MeshReport& r) {
     for (int k = 0; k < 3; ++k) {
       const V3 u = -d[(k + 2) % 3], w = d[k];  // edges leaving vertex k
       const double ang = std::atan2(u.cross(w).norm(), u.dot(w)) * 180.0 / M_PI;
-      min_angle = std::min(min_angle, ang);
-      max_angle = std::max(max_angle, ang);
+      E.min_angle = std::min(E.min_angle, ang);
+      E.max_angle = std::max(E.max_angle, ang);
     }
     // L_max / (2 sqrt(3) r_in) with r_in = 2A / perimeter: 1 for the equilateral triangle.
-    max_aspect = std::max(max_aspect, lmax * (l[0] + l[1] + l[2]) / (2.0 * std::sqrt(3.0) * area2));
+    E.aspect = E.lmax * (l[0] + l[1] + l[2]) / (2.0 * std::sqrt(3.0) * area2);
+  }
+  std::vector<int> degenerate, inverted;
+  r.min_jacobian_ratio = ne ? 1e300 : 0;
+  double min_angle = 180, max_angle = 0, max_aspect = 0, min_edge = 1e300, max_edge = 0;
+  for (int e = 0; e < ne; ++e) {
+    const Element& E = el[static_cast<std::size_t>(e)];
+    min_edge = std::min(min_edge, E.lmin);
+    max_edge = std::max(max_edge, E.lmax);
+    if (E.state == 1) {
+      degenerate.push_back(e);
+      continue;
+    }
+    r.min_jacobian_ratio = std::min(r.min_jacobian_ratio, E.jac);
+    if (E.state == 2) inverted.push_back(e);
+    min_angle = std::min(min_angle, E.min_angle);
+    max_angle = std::max(max_angle, E.max_angle);
+    max_aspect = std::max(max_aspect, E.aspect);
   }
   r.degenerate_elements = static_cast<int>(degenerate.size());
   r.inverted_elements = static_cast<int>(inverted.size());
@@ -242,6 +266,15 @@ MeshReport inspect_mesh(const SurfaceMesh& m) {
   if (r.closed && r.manifold && r.consistently_oriented && !r.outward)
     r.faults.push_back("normals point inwards (every element is inside out; signed volume " +
                        std::to_string(r.signed_volume) + ")");
+  return r;
+}
+
+MeshReport element_quality(const SurfaceMesh& m) {
+  MeshReport r;
+  r.source = m.source;
+  r.nodes = m.num_nodes();
+  r.elements = m.num_elements();
+  check_elements(m, r);
   return r;
 }
 

@@ -37,6 +37,10 @@ struct MeshReport {
 
 // Inspects without changing anything.
 MeshReport inspect_mesh(const SurfaceMesh& m);
+// The element checks of inspect_mesh only (degenerate and inverted elements, Jacobian ratio,
+// angles, aspect ratio, edges): for a deformed copy of a mesh whose topology was checked (a run's
+// capsule at every output); no topology, node or orientation checks (faults: the elements' only).
+MeshReport element_quality(const SurfaceMesh& m);
 // Inspects, flips every element if the mesh is consistently oriented but inside out (reported in
 // orientation_fixed), and throws capsflow::Error "<source>: <faults>" if any fault remains.
 MeshReport check_mesh(SurfaceMesh& m);

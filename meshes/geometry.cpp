@@ -1,6 +1,7 @@
 #include "meshes/geometry.hpp"
 
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -113,12 +114,65 @@ InertiaEllipsoid equal_inertia_ellipsoid(const SurfaceMesh& m) {
   return equal_inertia_ellipsoid(second_moment(m));
 }
 
+// One parallel pass over the elements: per element the area (its own rule, as surface_area) and,
+// at the degree-8 points, the volume, first and second moments about the node mean o (their
+// integrands are polynomials of degree 4, 5, 6 x the degree-2 normal: the degree-8 rule is exact
+// for them on a P2 surface); then the elements' sums in element order (bitwise the same on any
+// number of threads) and the shift to the centroid, S_c = S_o - V d d^T with d = c - o.
 MassProperties mass_properties(const SurfaceMesh& m) {
+  const TabulatedRule ra(6), rv(8);
+  const int ne = m.num_elements();
+  const Eigen::Vector3d o = m.x.colwise().mean().transpose();
+  constexpr int K = 11;  // A, V, s (3), S (xx, yy, zz, xy, xz, yz)
+  std::vector<double> part(std::size_t(ne) * K);
+  constexpr int kParallelMinElements = 2000;  // below, a parallel region costs more than it saves
+  auto point = [](const Eigen::Matrix<double, 6, 3>& X, const P2Values& v, Eigen::Vector3d& x, Eigen::Vector3d& n) {
+    Eigen::Vector3d a1 = Eigen::Vector3d::Zero(), a2 = a1;
+    x.setZero();
+    for (int I = 0; I < 6; ++I) {
+      const Eigen::Vector3d xi = X.row(I).transpose();
+      x += v.N[I] * xi;
+      a1 += v.dN[0][I] * xi;
+      a2 += v.dN[1][I] * xi;
+    }
+    n = a1.cross(a2);
+  };
+#pragma omp parallel for schedule(static) if (ne >= kParallelMinElements)
+  for (int e = 0; e < ne; ++e) {
+    const Eigen::Matrix<double, 6, 3> X = m.element_nodes(e);
+    Eigen::Vector3d x, n;
+    double* q = part.data() + std::size_t(e) * K;
+    double A = 0;
+    for (std::size_t i = 0; i < ra.w.size(); ++i) {
+      point(X, ra.v[i], x, n);
+      A += ra.w[i] * n.norm();
+    }
+    double V = 0;
+    Eigen::Vector3d s = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+    for (std::size_t i = 0; i < rv.w.size(); ++i) {
+      point(X, rv.v[i], x, n);
+      const Eigen::Vector3d y = x - o;
+      const double yn = rv.w[i] * y.dot(n);
+      V += yn / 3.0;
+      s += (yn / 4.0) * y;
+      S += (yn / 5.0) * (y * y.transpose());
+    }
+    q[0] = A, q[1] = V, q[2] = s(0), q[3] = s(1), q[4] = s(2);
+    q[5] = S(0, 0), q[6] = S(1, 1), q[7] = S(2, 2), q[8] = S(0, 1), q[9] = S(0, 2), q[10] = S(1, 2);
+  }
+  double sum[K] = {};
+  for (int e = 0; e < ne; ++e)
+    for (int k = 0; k < K; ++k) sum[k] += part[std::size_t(e) * K + k];
   MassProperties p;
-  p.area = surface_area(m);
-  p.volume = enclosed_volume(m);
-  p.centroid = volume_centroid(m);
-  p.second_moment = second_moment(m, p.centroid);
+  p.area = sum[0];
+  p.volume = sum[1];
+  if (p.volume == 0) throw Error(m.source + ": zero enclosed volume, no centroid");
+  const Eigen::Vector3d d = Eigen::Vector3d(sum[2], sum[3], sum[4]) / p.volume;
+  p.centroid = o + d;
+  Eigen::Matrix3d So;
+  So << sum[5], sum[8], sum[9], sum[8], sum[6], sum[10], sum[9], sum[10], sum[7];
+  p.second_moment = So - p.volume * d * d.transpose();
   p.inertia = p.second_moment.trace() * Eigen::Matrix3d::Identity() - p.second_moment;
   return p;
 }

@@ -2,6 +2,7 @@
 // a globally inverted mesh is fixed and reported.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include "common/error.hpp"
 #include "meshes/checks.hpp"
 #include "meshes/shapes.hpp"
@@ -154,4 +155,18 @@ TEST_CASE("degenerate and inverted elements, duplicate and unused nodes are foun
     CHECK_THROWS_WITH_AS(check_mesh(m), doctest::Contains("node 100000 which does not exist"),
                          capsflow::Error);
   }
+}
+
+TEST_CASE("element_quality gives inspect_mesh's element checks") {
+  SurfaceMesh m = make_sphere(SphereBase::Icosahedron, 2);
+  for (int i = 0; i < m.num_nodes(); ++i) m.x(i, 2) *= 1.0 + 0.2 * std::cos(3.0 * i);  // uneven
+  m.x.row(m.elems[0][3]) = m.x.row(m.elems[0][2]) * 1.02;  // fold element 0: its mid node beyond a corner
+  const MeshReport a = inspect_mesh(m), b = element_quality(m);
+  CHECK(a.inverted_elements >= 1);
+  CHECK(b.inverted_elements == a.inverted_elements);
+  CHECK(b.degenerate_elements == a.degenerate_elements);
+  CHECK(b.min_jacobian_ratio == a.min_jacobian_ratio);
+  CHECK(b.min_angle_deg == a.min_angle_deg);
+  CHECK(b.max_aspect_ratio == a.max_aspect_ratio);
+  CHECK(b.edge_length_ratio == a.edge_length_ratio);
 }

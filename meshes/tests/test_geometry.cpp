@@ -9,6 +9,10 @@
 #include <tuple>
 #include <vector>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include <Eigen/Geometry>
 
 #include "meshes/geometry.hpp"
@@ -173,4 +177,26 @@ TEST_CASE("oblate spheroid exact area formula") {
     S += 2 * M_PI * A * std::sin(t) * std::hypot(A * std::cos(t), c * std::sin(t)) * M_PI / n;
   }
   CHECK(oblate_spheroid_area(A, c) == doctest::Approx(S).epsilon(1e-8));
+}
+
+TEST_CASE("mass properties: bitwise the same on 1 and 2 threads, and the single-rule pass agrees with the separate integrals") {
+#ifdef _OPENMP
+  SurfaceMesh m = make_sphere(SphereBase::Icosahedron, 5);  // 5120 elements: the parallel path
+  for (int i = 0; i < m.num_nodes(); ++i) m.x(i, 0) *= 1.0 + 0.3 * std::sin(double(i));  // not symmetric
+  MassProperties p[2];
+  const int saved = omp_get_max_threads();
+  for (int t = 0; t < 2; ++t) {
+    omp_set_num_threads(t + 1);
+    p[t] = mass_properties(m);
+  }
+  omp_set_num_threads(saved);
+  CHECK(p[0].area == p[1].area);
+  CHECK(p[0].volume == p[1].volume);
+  CHECK(p[0].centroid == p[1].centroid);
+  CHECK(p[0].second_moment == p[1].second_moment);
+  // one degree-8 rule for the polynomial integrands = their own lower-degree rules, to round-off
+  CHECK(p[0].volume == doctest::Approx(enclosed_volume(m)).epsilon(1e-13));
+  CHECK((p[0].centroid - volume_centroid(m)).norm() < 1e-13);
+  CHECK((p[0].second_moment - second_moment(m)).norm() < 1e-13 * p[0].second_moment.norm());
+#endif
 }
