@@ -75,7 +75,7 @@ void IBSystem::marker_velocity(const Points& X, double dt, Points& U) {
   stencil_.build(flow_.grid(), X, "marker", kernel_);
   body_.force(X, F_);
   if (!F_.allFinite()) throw Error("elastic forces are not finite (inverted element?): the run went unstable");
-  spread(stencil_, F_, f_);
+  spread(stencil_, F_, f_, f_nonzero_);
   flow_.solve(f_, dt, u_, true);
   interpolate(stencil_, u_, U);
 }
@@ -84,7 +84,7 @@ void IBSystem::mobility_apply(const Points& X, const Points& F, Points& U) {
   set_region(X);
   update_viscosity(X);
   stencil_.build(flow_.grid(), X, "marker", kernel_);
-  spread(stencil_, F, f_);
+  spread(stencil_, F, f_, f_nonzero_);
   flow_.solve(f_, 0.0, u_, false);
   interpolate(stencil_, u_, U);
 }

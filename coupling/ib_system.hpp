@@ -2,6 +2,8 @@
 // The immersed-boundary map from marker positions to marker velocities (Stokes: instantaneous):
 //   U(X) = J(X) u[ f = S(X) F(X) ]      spreading (49), flow solve, interpolation (57)
 // plus its linear response to given forces (mobility) used by the preconditioner.
+#include <array>
+#include <limits>
 #include <memory>
 
 #include "coupling/interface.hpp"
@@ -47,6 +49,7 @@ private:
   FlowSolver& flow_;
   Stencil stencil_;
   fluid::MacField f_, u_, G_;
+  std::array<int, 2> f_nonzero_{0, std::numeric_limits<int>::max()};  // planes of f_ that may be nonzero
   Points F_;
 };
 

@@ -1,6 +1,7 @@
 #include "coupling/spreading.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <sstream>
 
@@ -103,7 +104,8 @@ void Stencil::build(const fluid::Grid& g, const Points& X, const char* what, Ker
     for (int a = 0; a < e.nz; ++a) ++plane_load_[e.k0 + a];
 }
 
-void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate) {  // eq. (49)
+namespace {
+void spread_impl(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate, int z0, int z1) {  // eq. (49)
   const profile::Scope prof(profile::kSpread);
   const fluid::Grid& g = s.grid();
   if (F.rows() != s.size()) throw Error("spread: " + std::to_string(F.rows()) + " forces for " + std::to_string(s.size()) + " points");
@@ -136,10 +138,11 @@ void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumula
   }
 
   auto work = [&](int kb, int ke) {
-    if (!accumulate)  // zero the slab's planes (u, v: 0..nz-1, w: 0..nz)
+    if (!accumulate)  // zero the slab's planes that may be nonzero, [z0, z1) (u, v: 0..nz-1, w: 0..nz)
       for (int c = 0; c < 3; ++c) {
         const std::size_t planes = f[c].size() / g.plane();
-        const std::size_t b = std::min<std::size_t>(kb, planes), e = std::min<std::size_t>(ke, planes);
+        const std::size_t b = std::min<std::size_t>(std::max(kb, z0), planes);
+        const std::size_t e = std::max(b, std::min<std::size_t>(std::min(ke, z1), planes));
         std::fill(f[c].begin() + b * g.plane(), f[c].begin() + e * g.plane(), 0.0);
       }
     for (int I = 0; I < s.size(); ++I)
@@ -170,6 +173,24 @@ void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumula
     for (int t = omp_get_thread_num(); t < T; t += omp_get_num_threads()) work(bound[t], bound[t + 1]);
   }
 #endif
+}
+
+}  // namespace
+
+void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate) {
+  spread_impl(s, F, f, accumulate, 0, std::numeric_limits<int>::max());
+}
+
+void spread(const Stencil& s, const Points& F, fluid::MacField& f, std::array<int, 2>& nonzero) {
+  const fluid::Grid& g = s.grid();
+  const bool fresh = f.u.size() != g.size(fluid::Comp::U) || f.v.size() != g.size(fluid::Comp::V) ||
+                     f.w.size() != g.size(fluid::Comp::W);
+  spread_impl(s, F, f, false, fresh ? 0 : nonzero[0], fresh ? 0 : nonzero[1]);
+  const std::vector<int>& load = s.plane_load();
+  int k0 = 0, k1 = int(load.size());
+  while (k0 < k1 && load[std::size_t(k0)] == 0) ++k0;
+  while (k1 > k0 && load[std::size_t(k1 - 1)] == 0) --k1;
+  nonzero = {k0, k1};
 }
 
 void interpolate(const Stencil& s, const fluid::MacField& u, Points& U) {  // eq. (57)

@@ -68,6 +68,10 @@ private:
 // density). accumulate = false overwrites f (resized to the grid if needed); the w wall planes are
 // left untouched (zero when f is overwritten).
 void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate = false);
+// The same (overwriting), zeroing only the planes that may hold an earlier spread's values:
+// nonzero = [k0, k1), the planes of f that may be nonzero, is read and set to the stencil's planes
+// ({0, INT_MAX}: not known). A capsule spans a few of the box's planes: this saves writing the rest.
+void spread(const Stencil& s, const Points& F, fluid::MacField& f, std::array<int, 2>& nonzero);
 // Eq. (57): U_I = sum_x u(x) D_h(x - x_I) hx hy hz on each component.
 void interpolate(const Stencil& s, const fluid::MacField& u, Points& U);
 

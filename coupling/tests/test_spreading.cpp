@@ -4,8 +4,10 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -424,4 +426,27 @@ TEST_CASE("indicator on a window of planes: the whole box's indicator there (wit
     if (k < k0 || k >= k1)
       for (std::size_t n = 0; n < g.plane(); ++n) outside = std::max(outside, psi_full[k * g.plane() + n]);
   CHECK(outside == 0.0);
+}
+
+TEST_CASE("spreading that zeroes only the planes an earlier spread wrote gives the full overwrite") {
+  const Grid g = test_grid();
+  std::mt19937 rng(3);
+  const int n = 120;
+  Points A = random_points(g, n, -1, rng), B = random_points(g, n, -1, rng);
+  const double zl = 0.5 * g.lz - kernel_half_width * g.hz;
+  for (int I = 0; I < n; ++I) {  // A in the lower part of the box, B in the upper: disjoint planes
+    A(I, 2) = -zl + 0.3 * zl * double(I % 7) / 7.0;
+    B(I, 2) = 0.7 * zl + 0.3 * zl * double(I % 5) / 5.0;
+  }
+  const Points FA = random_forces(n, rng), FB = random_forces(n, rng);
+  for (const Points* first : {&A, &B}) {
+    const Points& second = first == &A ? B : A;
+    MacField f, ref;
+    std::array<int, 2> nonzero{0, std::numeric_limits<int>::max()};
+    spread(Stencil(g, *first), FA, f, nonzero);
+    CHECK(nonzero[0] < nonzero[1]);
+    spread(Stencil(g, second), FB, f, nonzero);
+    spread(Stencil(g, second), FB, ref);
+    for (int c = 0; c < 3; ++c) CHECK(f[c] == ref[c]);
+  }
 }
