@@ -479,6 +479,9 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
         x = st.x;
         x_prev = st.x - (h / st.dt_prev) * (st.x - st.x_prev);
         rep = integ.step(x, x_prev, h);
+        st.fluid_solves += rep.fluid_solves;  // every attempt's cost, rejected or retried ones too
+        st.newton += rep.newton;
+        st.krylov += rep.krylov;
         exploding = false;
         if (rep.converged) {
           const std::string p = step_problem(x, st.x, h, vmax);  // before the wall check
@@ -548,9 +551,6 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
       dense.push(st.t, st.x);
       ++st.step;
       ++steps_this_run;
-      st.fluid_solves += rep.fluid_solves;
-      st.newton += rep.newton;
-      st.krylov += rep.krylov;
       step_newton = rep.newton;
       step_krylov = rep.krylov;
       step_solves = rep.fluid_solves;
