@@ -25,11 +25,23 @@ REFS = {  # label: file (columns G, t, D after '#' lines)
     "Pozrikidis 1995": "pozrikidis1995_nh_sphere_lambda1_D_t.csv",
     "D&B 2008": "doddi_bagchi2008_nh_sphere_lambda1_D_t.csv",
     "E&P 1998": "eggleton_popel1998_nh_sphere_G0.2_D_t.csv",
+    "Huet (Basilisk)": "huet",  # his code's high_res output; its D is max/min-radius based
 }
 TIMES = [0.5, 1.0, 1.3, 1.6, 2.0, 2.5, 3.0, 4.0, 6.0, 8.0]
 
 
+def read_huet(G, series="high_res"):
+    """Huet's Basilisk runs (another code's output, not a figure; D from the farthest and nearest
+    nodes, which is >= the inertia D for a non-ellipsoidal shape)."""
+    fn = os.path.join(ROOT, "verification", "reference", "huet_basilisk_nh_sphere_lambda1_D_t.csv")
+    with open(fn) as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    return sorted((float(r["t"]), float(r["D"])) for r in rows if r["series"] == series and abs(float(r["G"]) - G) < 1e-9)
+
+
 def read_ref(fn, G):
+    if fn == "huet":
+        return read_huet(G)
     pts = []
     with open(os.path.join(ROOT, "verification", "reference", fn)) as f:
         rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))]
