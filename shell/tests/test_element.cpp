@@ -235,3 +235,39 @@ TEST_CASE("the q-space tangent equals the node-space AD tangent") {
     }
   }
 }
+
+TEST_CASE("membrane energy of a homogeneously deformed sphere converges to the analytic neo-Hookean integral") {
+  // A sphere mapped by a constant F (stretch, shear, compression: non-equibiaxial almost everywhere,
+  // principal directions turning over the surface). On the unit sphere with normal n the surface
+  // stretch has tr C_s = tr(F^T F) - n.F^T F n and det C_s = det(F^T F) n.(F^T F)^-1 n; membrane
+  // energy h int W dA, W = (E/6)(tr C_s + 1/det C_s - 3) (neo-Hookean, incompressible thickness).
+  Eigen::Matrix3d F;
+  F << 1.4, 0.3, 0.0, 0.0, 0.8, 0.1, 0.1, 0.0, 0.9;
+  const Eigen::Matrix3d M = F.transpose() * F, Mi = M.inverse();
+  const double E = 3.0, h = 0.02;
+  double exact = 0;
+  const int nu = 800, np = 1600;  // midpoint rule in (cos theta, phi): smooth periodic integrand
+  for (int i = 0; i < nu; ++i) {
+    const double u = -1 + (i + 0.5) * 2.0 / nu, s = std::sqrt(1 - u * u);
+    for (int j = 0; j < np; ++j) {
+      const double ph = (j + 0.5) * 2 * M_PI / np;
+      const Eigen::Vector3d n(s * std::cos(ph), s * std::sin(ph), u);
+      const double tr = M.trace() - n.dot(M * n), det = M.determinant() * n.dot(Mi * n);
+      exact += E / 6 * (tr + 1 / det - 3) * (2.0 / nu) * (2 * M_PI / np);
+    }
+  }
+  exact *= h;
+  double err[3];
+  for (int r = 2; r <= 4; ++r) {
+    ShellOptions o;
+    o.thickness = h;
+    o.material = MooneyRivlin::neo_hookean(E);
+    o.thickness_points = 1;  // membrane only: the integral above
+    const ShellModel model(meshes::make_sphere(meshes::SphereBase::Icosahedron, r), o);
+    const Points x = model.reference().x * F.transpose();
+    err[r - 2] = std::abs(model.energy(x) - exact) / exact;
+    MESSAGE("refine " << r << ": energy " << model.energy(x) << " against " << exact << ", relative error " << err[r - 2]);
+  }
+  CHECK(err[2] < 2e-6);        // 3.9e-7 measured on 5120 elements
+  CHECK(err[1] / err[2] > 4);  // converging with the mesh (the P2 sphere's geometric error; ~10x per refinement)
+}
