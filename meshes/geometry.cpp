@@ -126,7 +126,8 @@ MassProperties mass_properties(const SurfaceMesh& m) {
   constexpr int K = 11;  // A, V, s (3), S (xx, yy, zz, xy, xz, yz)
   std::vector<double> part(std::size_t(ne) * K);
   constexpr int kParallelMinElements = 2000;  // below, a parallel region costs more than it saves
-  auto point = [](const Eigen::Matrix<double, 6, 3>& X, const P2Values& v, Eigen::Vector3d& x, Eigen::Vector3d& n) {
+  auto point = [](const Eigen::Matrix<double, 6, 3>& X, const P2Values& v, Eigen::Vector3d& x,
+                  Eigen::Vector3d& n) {
     Eigen::Vector3d a1 = Eigen::Vector3d::Zero(), a2 = a1;
     x.setZero();
     for (int I = 0; I < 6; ++I) {

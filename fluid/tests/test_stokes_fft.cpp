@@ -271,7 +271,7 @@ TEST_CASE("stokes window on rows: a force on a band of rows gives the full solve
   }
 }
 
-TEST_CASE("stokes_fft, stokes window: the velocity-only solves give the full solves' velocity bit for bit") {
+TEST_CASE("stokes_fft, stokes window: the velocity-only and the unstreamed solves give the full solves' velocity bit for bit") {
   const Grid g(12, 10, 14, 1.0, 0.9, 1.2);
   const MacField f = random_force(g, 5);
   const Walls walls{0.4, -0.1};
@@ -294,4 +294,14 @@ TEST_CASE("stokes_fft, stokes window: the velocity-only solves give the full sol
   win.solve(fw, w0, p);
   win.solve_velocity(fw, w1);
   for (int c = 0; c < 3; ++c) CHECK(w0[c] == w1[c]);
+  // the inverse FFTs written straight to the output instead of streamed through a scratch
+  use_streamed_output(false);
+  MacField u2, w2(g);
+  full.solve_velocity(f, u2, walls);
+  win.solve_velocity(fw, w2);
+  use_streamed_output(true);
+  for (int c = 0; c < 3; ++c) {
+    CHECK(u2[c] == u0[c]);
+    CHECK(w2[c] == w0[c]);
+  }
 }

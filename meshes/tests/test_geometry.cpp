@@ -179,7 +179,9 @@ TEST_CASE("oblate spheroid exact area formula") {
   CHECK(oblate_spheroid_area(A, c) == doctest::Approx(S).epsilon(1e-8));
 }
 
-TEST_CASE("mass properties: bitwise the same on 1 and 2 threads, and the single-rule pass agrees with the separate integrals") {
+TEST_CASE(
+    "mass properties: bitwise the same on 1 and 2 threads, and the single-rule pass agrees with the separate "
+    "integrals") {
 #ifdef _OPENMP
   SurfaceMesh m = make_sphere(SphereBase::Icosahedron, 5);  // 5120 elements: the parallel path
   for (int i = 0; i < m.num_nodes(); ++i) m.x(i, 0) *= 1.0 + 0.3 * std::sin(double(i));  // not symmetric
