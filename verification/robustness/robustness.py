@@ -397,7 +397,13 @@ def _(ctx):
     d = ctx.dir("sigterm")
     args = ["shear", SPHERE, "--out", d, "--set", "flow.n=48", "--set", "capsule.refine=3", "-q", "--no-plot"]
     p = subprocess.Popen([ctx.exe] + args, stderr=subprocess.PIPE, text=True)
-    time.sleep(4)
+    ts, t0 = os.path.join(d, "timeseries.csv"), time.time()
+    while time.time() - t0 < 120 and p.poll() is None:  # signal once the run is under way (not a fixed
+        time.sleep(0.1)                                  # delay: a faster build could finish before it)
+        if os.path.exists(ts):
+            with open(ts) as f:
+                if sum(1 for _ in f) > 5:
+                    break
     p.send_signal(signal.SIGTERM)
     err = p.communicate()[1]
     rc = p.returncode
