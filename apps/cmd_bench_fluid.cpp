@@ -37,6 +37,9 @@
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "common/timer.hpp"
+#include "coupling/indicator.hpp"
+#include "coupling/shell_structure.hpp"
+#include "coupling/spreading.hpp"
 #include "fluid/manufactured.hpp"
 #include "fluid/poisson.hpp"
 #include "fluid/projection.hpp"
@@ -45,9 +48,6 @@
 #include "fluid/stokes_varmu.hpp"
 #include "fluid/stokes_window.hpp"
 #include "fluid/threads.hpp"
-#include "coupling/indicator.hpp"
-#include "coupling/shell_structure.hpp"
-#include "coupling/spreading.hpp"
 #include "meshes/shapes.hpp"
 #include "shell/material.hpp"
 
@@ -194,7 +194,8 @@ std::vector<Row> bench_one(const Args& a, const std::string& scheme, int n, int 
   fluid::set_threads(threads);
   const fluid::Grid g(n, n, n, 1.0, 1.0, 1.0);
   const fluid::Walls walls = fluid::Walls::shear(1.0, g);
-  const bool uniform = scheme == "stokes" || scheme == "stokes-unsteady" || scheme == "stokes-banded" || scheme == "stokes-direct";
+  const bool uniform = scheme == "stokes" || scheme == "stokes-unsteady" || scheme == "stokes-banded" ||
+                       scheme == "stokes-direct";
   const double lambda = uniform ? 1.0 : a.lambda;
   fluid::Manufactured m{g, 1.0, lambda, 1.0, 0.0, 0.0, 1.0};
   fluid::MacField f, u;
@@ -326,36 +327,56 @@ void run(const Args& a) {
   fluid::modes::use_baseline_kernels(a.kernels == "baseline");
   std::vector<Row> all;
   if (!a.json)
-    std::cout << "scheme             N  thr  setup[s]  time[ms]  floor[ms]  /floor  /uniform  /window  iters solves  rel.res    error      mem[MB]  steady[s]  diff_ref  io_floor[ms]  /io  u-only[ms]\n";
+    std::cout
+        << "scheme             N  thr  setup[s]  time[ms]  floor[ms]  /floor  /uniform  /window  iters "
+           "solves  rel.res    error      mem[MB]  steady[s]  diff_ref  io_floor[ms]  /io  u-only[ms]\n";
   for (const auto& s : a.schemes)
     for (int n : a.n)
       for (int t : a.threads)
         for (const Row& r : bench_one(a, s, n, t)) {
           all.push_back(r);
           if (a.json) continue;
-          std::cout << std::left << std::setw(18) << r.scheme << std::right << std::setw(4) << r.n << std::setw(5) << r.threads
-                    << std::fixed << std::setprecision(3) << std::setw(10) << r.setup_s << std::setprecision(2)
-                    << std::setw(10) << r.time_ms << std::setw(11) << r.floor_ms << std::setw(8) << r.ratio_floor
-                    << std::setw(10) << r.ratio_uniform << std::setw(9) << r.ratio_window << std::setw(7) << r.iterations
-                    << std::setw(7) << r.solves << std::scientific << std::setprecision(2) << std::setw(11) << r.rel_residual
-                    << std::setw(11) << r.error << std::fixed << std::setprecision(1)
-                    << std::setw(9) << r.memory_mb << std::setprecision(2) << std::setw(11) << r.steady_s
-                    << std::scientific << std::setprecision(2) << std::setw(10) << r.diff_ref << std::fixed
-                    << std::setw(14) << r.io_floor_ms << std::setw(6) << (r.io_floor_ms > 0 ? r.time_ms / r.io_floor_ms : 0.0)
+          std::cout << std::left << std::setw(18) << r.scheme << std::right << std::setw(4) << r.n
+                    << std::setw(5) << r.threads << std::fixed << std::setprecision(3) << std::setw(10)
+                    << r.setup_s << std::setprecision(2) << std::setw(10) << r.time_ms << std::setw(11)
+                    << r.floor_ms << std::setw(8) << r.ratio_floor << std::setw(10) << r.ratio_uniform
+                    << std::setw(9) << r.ratio_window << std::setw(7) << r.iterations << std::setw(7)
+                    << r.solves << std::scientific << std::setprecision(2) << std::setw(11) << r.rel_residual
+                    << std::setw(11) << r.error << std::fixed << std::setprecision(1) << std::setw(9)
+                    << r.memory_mb << std::setprecision(2) << std::setw(11) << r.steady_s << std::scientific
+                    << std::setprecision(2) << std::setw(10) << r.diff_ref << std::fixed << std::setw(14)
+                    << r.io_floor_ms << std::setw(6) << (r.io_floor_ms > 0 ? r.time_ms / r.io_floor_ms : 0.0)
                     << std::setw(12) << r.u_only_ms << std::defaultfloat << std::endl;
         }
   nlohmann::json j = nlohmann::json::array();
   std::ostringstream csv;
-  csv << "scheme,n,threads,lambda,setup_s,time_ms,fft_floor_ms,ratio_floor,ratio_uniform,ratio_window,iterations,uniform_solves,rel_residual,error,memory_mb,steady_s,diff_ref,io_floor_ms,u_only_ms\n";
+  csv << "scheme,n,threads,lambda,setup_s,time_ms,fft_floor_ms,ratio_floor,ratio_uniform,ratio_window,"
+         "iterations,uniform_solves,rel_residual,error,memory_mb,steady_s,diff_ref,io_floor_ms,u_only_ms\n";
   for (const Row& r : all) {
-    j.push_back({{"scheme", r.scheme}, {"n", r.n}, {"threads", r.threads}, {"setup_s", r.setup_s}, {"time_ms", r.time_ms},
-                 {"uniform_solves", r.solves}, {"rel_residual", r.rel_residual}, {"ratio_window", r.ratio_window}, {"lambda", a.lambda},
-                 {"fft_floor_ms", r.floor_ms}, {"ratio_floor", r.ratio_floor}, {"ratio_uniform", r.ratio_uniform},
-                 {"iterations", r.iterations}, {"error", r.error}, {"memory_mb", r.memory_mb}, {"steady_s", r.steady_s},
-                 {"diff_ref", r.diff_ref}, {"io_floor_ms", r.io_floor_ms}, {"u_only_ms", r.u_only_ms}});
-    csv << r.scheme << ',' << r.n << ',' << r.threads << ',' << a.lambda << ',' << r.setup_s << ',' << r.time_ms << ','
-        << r.floor_ms << ',' << r.ratio_floor << ',' << r.ratio_uniform << ',' << r.ratio_window << ',' << r.iterations << ','
-        << r.solves << ',' << r.rel_residual << ',' << r.error << ',' << r.memory_mb << ',' << r.steady_s << ',' << r.diff_ref << ',' << r.io_floor_ms << ',' << r.u_only_ms << '\n';
+    j.push_back({{"scheme", r.scheme},
+                 {"n", r.n},
+                 {"threads", r.threads},
+                 {"setup_s", r.setup_s},
+                 {"time_ms", r.time_ms},
+                 {"uniform_solves", r.solves},
+                 {"rel_residual", r.rel_residual},
+                 {"ratio_window", r.ratio_window},
+                 {"lambda", a.lambda},
+                 {"fft_floor_ms", r.floor_ms},
+                 {"ratio_floor", r.ratio_floor},
+                 {"ratio_uniform", r.ratio_uniform},
+                 {"iterations", r.iterations},
+                 {"error", r.error},
+                 {"memory_mb", r.memory_mb},
+                 {"steady_s", r.steady_s},
+                 {"diff_ref", r.diff_ref},
+                 {"io_floor_ms", r.io_floor_ms},
+                 {"u_only_ms", r.u_only_ms}});
+    csv << r.scheme << ',' << r.n << ',' << r.threads << ',' << a.lambda << ',' << r.setup_s << ','
+        << r.time_ms << ',' << r.floor_ms << ',' << r.ratio_floor << ',' << r.ratio_uniform << ','
+        << r.ratio_window << ',' << r.iterations << ',' << r.solves << ',' << r.rel_residual << ',' << r.error
+        << ',' << r.memory_mb << ',' << r.steady_s << ',' << r.diff_ref << ',' << r.io_floor_ms << ','
+        << r.u_only_ms << '\n';
   }
   if (a.json) std::cout << j.dump(2) << "\n";
   if (!a.out.empty()) {
@@ -369,13 +390,18 @@ RegisterCommand reg("bench fluid", "fluid solver run times vs N (Stokes FFT, var
                     [](CLI::App& sub) {
                       static Args a;
                       sub.add_option("--n", a.n, "grid sizes N (N^3 cells)")->check(CLI::Range(8, 512))->delimiter(',');
-                      sub.add_option("--scheme", a.schemes, "stokes, stokes-direct, stokes-unsteady, stokes-banded, stokes-varmu (capsule), stokes-varmu-mms (manufactured), paper, poisson")->delimiter(',');
+                      sub.add_option("--scheme", a.schemes,
+                                     "stokes, stokes-direct, stokes-unsteady, stokes-banded, stokes-varmu "
+                                     "(capsule), stokes-varmu-mms (manufactured), paper, poisson")
+                          ->delimiter(',');
                       sub.add_option("--threads", a.threads, "thread counts")->check(CLI::Range(1, 256))->delimiter(',');
                       sub.add_option("--repeats", a.repeats, "timed repeats (median)")->check(CLI::Range(1, 100000));
                       sub.add_option("--lambda", a.lambda, "viscosity ratio for stokes-varmu and paper")->check(option_checks::range(0, 1e4, true));
                       sub.add_option("--steady-max", a.steady_max, "largest N for the paper scheme's time to steady state")->check(CLI::NonNegativeNumber);
-                      sub.add_option("--kernels", a.kernels, "mode kernels: best (AVX2 where the CPU has it) or baseline")
-                          ->check(CLI::IsMember({"best", "baseline"}))->capture_default_str();
+                      sub.add_option("--kernels", a.kernels,
+                                     "mode kernels: best (AVX2 where the CPU has it) or baseline")
+                          ->check(CLI::IsMember({"best", "baseline"}))
+                          ->capture_default_str();
                       sub.add_flag("--json", a.json, "print JSON");
                       sub.add_option("--out", a.out, "directory for bench_fluid.csv and bench_fluid.json");
                       sub.callback([] { run(a); });

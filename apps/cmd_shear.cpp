@@ -11,6 +11,10 @@
 #include <iostream>
 #include <memory>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "apps/command.hpp"
 #include "apps/option_checks.hpp"
 #include "common/error.hpp"
@@ -51,6 +55,9 @@ void run(const Args& a) {
   o.cut_steps = a.cut_steps;
   if (a.force && !a.resume) throw Error("--force: only with --resume");
   if (a.threads > 0) fluid::set_threads(a.threads);
+#ifdef _OPENMP
+  omp_set_num_threads(fluid::threads());  // the shell's and the diagnostics' loops too, not only the fluid's
+#endif
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   if (!a.quiet)
@@ -92,7 +99,9 @@ const RegisterCommand reg("shear", "a capsule in simple shear flow from a scene 
   sub.add_option("scene", a->scene, "scene file (TOML), see apps/scenes/");
   sub.add_option("--out", a->out, "run directory")->capture_default_str();
   sub.add_option("--set", a->overrides, "override a scene key: section.key=value (repeatable)");
-  sub.add_option("--threads", a->threads, "threads of the fluid solver (default 1: measured best on a shared machine)")
+  sub.add_option("--threads", a->threads,
+                 "threads of the run: fluid solver, spreading, shell forces, diagnostics (default 1: measured "
+                 "best on a shared machine)")
       ->check(CLI::Range(1, 256));
   sub.add_flag("--resume", a->resume, "continue from DIR/checkpoint.bin (of the same scene)");
   sub.add_flag("--force", a->force, "with --resume: accept changed time/output settings (never physics)");

@@ -1,8 +1,8 @@
 #include "coupling/spreading.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "common/error.hpp"
@@ -105,7 +105,8 @@ void Stencil::build(const fluid::Grid& g, const Points& X, const char* what, Ker
 }
 
 namespace {
-void spread_impl(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate, int z0, int z1) {  // eq. (49)
+void spread_impl(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate, int z0,
+                 int z1) {  // eq. (49)
   const profile::Scope prof(profile::kSpread);
   const fluid::Grid& g = s.grid();
   if (F.rows() != s.size()) throw Error("spread: " + std::to_string(F.rows()) + " forces for " + std::to_string(s.size()) + " points");

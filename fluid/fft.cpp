@@ -23,8 +23,12 @@ int g_threads = 1;
 bool g_stream = true;
 }
 
-void use_streamed_output(bool on) { g_stream = on; }
-bool streamed_output() { return g_stream; }
+void use_streamed_output(bool on) {
+  g_stream = on;
+}
+bool streamed_output() {
+  return g_stream;
+}
 
 std::mutex& fftw_planner_mutex() {
   static std::mutex m;
@@ -103,8 +107,8 @@ void PlaneFFT::backward_chunk(int c, cplx* in, double* out, double* scratch) con
   if (!g_stream) return backward_chunk(c, in, out);
   const std::size_t k = std::size_t(c) * chunk_;
   const int m = c + 1 == chunks() ? planes_ - c * chunk_ : chunk_;
-  fftw_execute_dft_c2r(static_cast<fftw_plan>(cbwd_[c + 1 == chunks()]), reinterpret_cast<fftw_complex*>(in + k * ny_ * nxh_),
-                       scratch);
+  fftw_execute_dft_c2r(static_cast<fftw_plan>(cbwd_[c + 1 == chunks()]),
+                       reinterpret_cast<fftw_complex*>(in + k * ny_ * nxh_), scratch);
   stream_copy(out + k * nx_ * ny_, scratch, std::size_t(m) * nx_ * ny_);
 }
 

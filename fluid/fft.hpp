@@ -37,11 +37,12 @@ public:
   void backward_chunk(int c, cplx* in, double* out) const;
   // The same through `scratch` (chunk planes of reals, 64-byte aligned), then streamed to out with
   // non-temporal stores: the output's cache lines are not read first (the solves are bound by
-  // memory traffic; measured 1.1-1.2x on a solve's seven FFTs at 64^3-128^3). Bitwise the same.
+  // memory traffic; the seven FFTs of a solve 1.0-1.2x faster at 64^3-128^3 in
+  // verification/fluid/fft_traffic/stream_variants). Bitwise the same.
   void backward_chunk(int c, cplx* in, double* out, double* scratch) const;
   std::size_t chunk_reals() const { return std::size_t(chunk_) * nx_ * ny_; }
 
-private:
+ private:
   int nx_, ny_, nxh_, planes_, chunk_;
   void* fwd_ = nullptr;
   void* bwd_ = nullptr;
@@ -66,7 +67,7 @@ public:
   // Through `scratch` (two planes of reals, 64-byte aligned), then streamed to out (as PlaneFFT).
   void backward(int m, cplx* in, double* out, double* scratch) const;
 
-private:
+ private:
   int nx_, ny_, nxh_;
   void* fwd_[2] = {nullptr, nullptr};
   void* bwd_[2] = {nullptr, nullptr};

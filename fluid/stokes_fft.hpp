@@ -41,21 +41,21 @@ public:
   std::size_t memory_bytes() const;
 
 private:
-  void run(const MacField& f, MacField& u, Field* p, const Walls& walls, const Field* q);
-  void forward_chunk(int c, const double* in, CField& out) const;
-  void solve_mode0(const Walls& walls, double scale, bool has_q);
+ void run(const MacField& f, MacField& u, Field* p, const Walls& walls, const Field* q);
+ void forward_chunk(int c, const double* in, CField& out) const;
+ void solve_mode0(const Walls& walls, double scale, bool has_q);
 
-  Grid g_;
-  double alpha_, beta_;
-  PlaneFFT fft_;
-  int nxh_;
-  CField fu_, fv_, fw_, fp_, fq_;
-  std::vector<Field> scratch_;  // per thread: one chunk of reals for the streamed inverse FFTs
-  std::vector<double> kx2_, ky2_;        // k^2 of the 3-point second difference per mx, my
-  Field dxr_, dxs_, gxr_, gxs_;           // D_x, G_x per mx as (re, re), (-im, im)
-  std::vector<double> dyr_, dyi_, gyr_, gyi_;  // D_y, G_y per my
-  std::vector<double> b0_, b1_, b2_;     // bands of Dz^T Lc Dz on the interior w faces
-  std::vector<modes::Factors> work_;  // one per thread
+ Grid g_;
+ double alpha_, beta_;
+ PlaneFFT fft_;
+ int nxh_;
+ CField fu_, fv_, fw_, fp_, fq_;
+ std::vector<Field> scratch_;                 // per thread: one chunk of reals for the streamed inverse FFTs
+ std::vector<double> kx2_, ky2_;              // k^2 of the 3-point second difference per mx, my
+ Field dxr_, dxs_, gxr_, gxs_;                // D_x, G_x per mx as (re, re), (-im, im)
+ std::vector<double> dyr_, dyi_, gyr_, gyi_;  // D_y, G_y per my
+ std::vector<double> b0_, b1_, b2_;           // bands of Dz^T Lc Dz on the interior w faces
+ std::vector<modes::Factors> work_;           // one per thread
 };
 
 }  // namespace capsflow::fluid

@@ -60,26 +60,26 @@ public:
   std::size_t memory_bytes() const;
 
 private:
-  void run(const MacField& f, MacField& u, Field* p, int fk0, int fk1, bool rows);
-  void factorise();
-  void factorise_key(int key, window_modes::KeyFactors& F) const;
-  void thomas_factors(double c0, double c1, std::vector<double>& tw, std::vector<double>& tib) const;
-  void solve_mode0(double s);
+ void run(const MacField& f, MacField& u, Field* p, int fk0, int fk1, bool rows);
+ void factorise();
+ void factorise_key(int key, window_modes::KeyFactors& F) const;
+ void thomas_factors(double c0, double c1, std::vector<double>& tw, std::vector<double>& tib) const;
+ void solve_mode0(double s);
 
-  Grid g_;
-  double mu_;
-  int k0_ = 0, k1_ = 0, nxh_;
-  PlanePairFFT fft_;
-  PlaneRowsFFT rows_;
-  std::vector<window_modes::KeyFactors> keys_;  // one per row pair (my, ny - my), my = 0..ny/2
-  std::vector<double> m0w_, m0ib_;              // mode (0, 0): condensed Tc for the mean u, v
-  std::vector<double> b0_, b1_, b2_;            // bands of Dz^T Lc Dz (stokes_modes.hpp)
-  Field dxr_, dxs_, gxr_, gxs_;                 // D_x, G_x per mx as (re, re), (-im, im)
-  std::vector<double> dyr_, dyi_, gyr_, gyi_;   // D_y, G_y per my
-  CField su_, sv_, sw_, sp_;
-  std::vector<Field> work_;     // per thread: b = Dz w of one row
-  std::vector<Field> scratch_;  // per thread: two planes of reals for the streamed inverse FFTs
-  double setup_s_ = 0;
+ Grid g_;
+ double mu_;
+ int k0_ = 0, k1_ = 0, nxh_;
+ PlanePairFFT fft_;
+ PlaneRowsFFT rows_;
+ std::vector<window_modes::KeyFactors> keys_;  // one per row pair (my, ny - my), my = 0..ny/2
+ std::vector<double> m0w_, m0ib_;              // mode (0, 0): condensed Tc for the mean u, v
+ std::vector<double> b0_, b1_, b2_;            // bands of Dz^T Lc Dz (stokes_modes.hpp)
+ Field dxr_, dxs_, gxr_, gxs_;                 // D_x, G_x per mx as (re, re), (-im, im)
+ std::vector<double> dyr_, dyi_, gyr_, gyi_;   // D_y, G_y per my
+ CField su_, sv_, sw_, sp_;
+ std::vector<Field> work_;     // per thread: b = Dz w of one row
+ std::vector<Field> scratch_;  // per thread: two planes of reals for the streamed inverse FFTs
+ double setup_s_ = 0;
 };
 
 }  // namespace capsflow::fluid

@@ -116,9 +116,9 @@ InertiaEllipsoid equal_inertia_ellipsoid(const SurfaceMesh& m) {
 
 // One parallel pass over the elements: per element the area (its own rule, as surface_area) and,
 // at the degree-8 points, the volume, first and second moments about the node mean o (their
-// integrands are polynomials of degree 4, 5, 6 x the degree-2 normal: the degree-8 rule is exact
-// for them on a P2 surface); then the elements' sums in element order (bitwise the same on any
-// number of threads) and the shift to the centroid, S_c = S_o - V d d^T with d = c - o.
+// integrands y.n, y (y.n), y y^T (y.n) have degrees 4, 6, 8 on a P2 surface: the degree-8 rule is
+// exact for them); then the elements' sums in element order (bitwise the same on any number of
+// threads) and the shift to the centroid, S_c = S_o - V d d^T with d = c - o.
 MassProperties mass_properties(const SurfaceMesh& m) {
   const TabulatedRule ra(6), rv(8);
   const int ne = m.num_elements();

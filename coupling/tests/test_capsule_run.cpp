@@ -208,6 +208,16 @@ TEST_CASE("adaptive steps: fewer steps than the fixed step of equal accuracy, re
                            << ", max position difference to dt = 0.0025: " << err);
   CHECK(double(sa["mean_dt"]) > 2 * s.dt);  // the controller grew the step
   CHECK(err < 1e-3);                        // and kept the accumulated error near the tolerance scale
+  {  // the cost counts every attempt: two solves per rk2 attempt, accepted or rejected
+    Scene big = s;
+    big.t_end = 0.3;
+    big.dt = 0.2;  // a first step far above the tolerance's: rejected
+    big.dt_max = 0.2;
+    const nlohmann::json sb = run_capsule(big, quiet(tmpdir("adapt_reject")));
+    CHECK(long(sb["rejected"]) > 0);
+    CHECK(long(sb["cost"]["fluid_solves"]) ==
+          2 * (long(sb["steps"]) + long(sb["rejected"]) + long(sb["retries"])));
+  }
   {  // interrupted (as by Ctrl-C) after 7 steps and resumed: bit for bit
     RunOptions o = quiet(b);
     o.stop_after_steps = 7;

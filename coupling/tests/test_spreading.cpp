@@ -429,24 +429,35 @@ TEST_CASE("indicator on a window of planes: the whole box's indicator there (wit
 }
 
 TEST_CASE("spreading that zeroes only the planes an earlier spread wrote gives the full overwrite") {
-  const Grid g = test_grid();
+  const Grid g(16, 12, 24, 2.0, 1.8, 3.0);
   std::mt19937 rng(3);
-  const int n = 120;
-  Points A = random_points(g, n, -1, rng), B = random_points(g, n, -1, rng);
+  const int n = 5000;  // above the parallel threshold: slabs on two threads
   const double zl = 0.5 * g.lz - kernel_half_width * g.hz;
-  for (int I = 0; I < n; ++I) {  // A in the lower part of the box, B in the upper: disjoint planes
-    A(I, 2) = -zl + 0.3 * zl * double(I % 7) / 7.0;
-    B(I, 2) = 0.7 * zl + 0.3 * zl * double(I % 5) / 5.0;
+  // point sets in z bands: low, high (disjoint from low), middle (overlapping both), wide (containing all)
+  auto band = [&](double lo, double hi) {
+    Points X = random_points(g, n, -1, rng);
+    for (int I = 0; I < n; ++I) X(I, 2) = -zl + (lo + (hi - lo) * double(I % 97) / 97.0) * 2 * zl;
+    return X;
+  };
+  const Points sets[4] = {band(0.0, 0.3), band(0.7, 1.0), band(0.25, 0.75), band(0.0, 1.0)};
+  const Points F = random_forces(n, rng);
+  const int saved = fluid::threads();
+  for (int T : {1, 2}) {
+    fluid::set_threads(T);
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        if (i == j) continue;
+        CAPTURE(T);
+        CAPTURE(i);
+        CAPTURE(j);
+        MacField f(Grid(8, 8, 8, 1.0, 1.0, 1.0)), ref;  // starts with the wrong size: resized, all zero
+        std::array<int, 2> nonzero{0, std::numeric_limits<int>::max()};
+        spread(Stencil(g, sets[i]), F, f, nonzero);
+        CHECK(nonzero[0] < nonzero[1]);
+        spread(Stencil(g, sets[j]), F, f, nonzero);
+        spread(Stencil(g, sets[j]), F, ref);
+        for (int c = 0; c < 3; ++c) CHECK(f[c] == ref[c]);
+      }
   }
-  const Points FA = random_forces(n, rng), FB = random_forces(n, rng);
-  for (const Points* first : {&A, &B}) {
-    const Points& second = first == &A ? B : A;
-    MacField f, ref;
-    std::array<int, 2> nonzero{0, std::numeric_limits<int>::max()};
-    spread(Stencil(g, *first), FA, f, nonzero);
-    CHECK(nonzero[0] < nonzero[1]);
-    spread(Stencil(g, second), FB, f, nonzero);
-    spread(Stencil(g, second), FB, ref);
-    for (int c = 0; c < 3; ++c) CHECK(f[c] == ref[c]);
-  }
+  fluid::set_threads(saved);
 }

@@ -271,37 +271,46 @@ TEST_CASE("stokes window on rows: a force on a band of rows gives the full solve
   }
 }
 
-TEST_CASE("stokes_fft, stokes window: the velocity-only and the unstreamed solves give the full solves' velocity bit for bit") {
-  const Grid g(12, 10, 14, 1.0, 0.9, 1.2);
-  const MacField f = random_force(g, 5);
-  const Walls walls{0.4, -0.1};
-  StokesFFT full(g, 1.5, 0.6, false);
-  MacField u0, u1;
-  Field p;
-  full.solve(f, u0, p, walls);
-  full.solve_velocity(f, u1, walls);
-  for (int c = 0; c < 3; ++c) CHECK(u0[c] == u1[c]);
-  MacField fw = f;
-  const std::size_t pl = g.plane();
-  for (int c = 0; c < 3; ++c)  // the window's force only
-    for (std::size_t n = 0; n < fw[c].size(); ++n) {
-      const int k = int(n / pl);
-      if (k < 4 || k > (c == 2 ? 9 : 8)) fw[c][n] = 0.0;
+TEST_CASE(
+    "stokes_fft, stokes window: the velocity-only and the unstreamed solves give the full solves' velocity "
+    "bit for bit") {
+  struct Restore {
+    ~Restore() { use_streamed_output(true); }
+  } restore;
+  // 12 x 10 x 14: aligned chunks; 10 x 6 x 13: a plane of 480 bytes (plans without the alignment
+  // assumption) and a short last chunk of 60 doubles (the copy's scalar tail)
+  for (const Grid& g : {Grid(12, 10, 14, 1.0, 0.9, 1.2), Grid(10, 6, 13, 1.0, 0.9, 1.2)}) {
+    CAPTURE(g.nx);
+    const MacField f = random_force(g, 5);
+    const Walls walls{0.4, -0.1};
+    StokesFFT full(g, 1.5, 0.6, false);
+    MacField u0, u1;
+    Field p;
+    full.solve(f, u0, p, walls);
+    full.solve_velocity(f, u1, walls);
+    for (int c = 0; c < 3; ++c) CHECK(u0[c] == u1[c]);
+    MacField fw = f;
+    const std::size_t pl = g.plane();
+    for (int c = 0; c < 3; ++c)  // the window's force only
+      for (std::size_t n = 0; n < fw[c].size(); ++n) {
+        const int k = int(n / pl);
+        if (k < 3 || k > (c == 2 ? 9 : 8)) fw[c][n] = 0.0;
+      }
+    StokesWindow win(g, 0.8, false);
+    win.set_window(3, 9);
+    MacField w0(g), w1(g);
+    win.solve(fw, w0, p);
+    win.solve_velocity(fw, w1);
+    for (int c = 0; c < 3; ++c) CHECK(w0[c] == w1[c]);
+    // the inverse FFTs written straight to the output instead of streamed through a scratch
+    use_streamed_output(false);
+    MacField u2, w2(g);
+    full.solve_velocity(f, u2, walls);
+    win.solve_velocity(fw, w2);
+    use_streamed_output(true);
+    for (int c = 0; c < 3; ++c) {
+      CHECK(u2[c] == u0[c]);
+      CHECK(w2[c] == w0[c]);
     }
-  StokesWindow win(g, 0.8, false);
-  win.set_window(4, 9);
-  MacField w0(g), w1(g);
-  win.solve(fw, w0, p);
-  win.solve_velocity(fw, w1);
-  for (int c = 0; c < 3; ++c) CHECK(w0[c] == w1[c]);
-  // the inverse FFTs written straight to the output instead of streamed through a scratch
-  use_streamed_output(false);
-  MacField u2, w2(g);
-  full.solve_velocity(f, u2, walls);
-  win.solve_velocity(fw, w2);
-  use_streamed_output(true);
-  for (int c = 0; c < 3; ++c) {
-    CHECK(u2[c] == u0[c]);
-    CHECK(w2[c] == w0[c]);
   }
 }

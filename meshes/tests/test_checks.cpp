@@ -3,6 +3,10 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "common/error.hpp"
 #include "meshes/checks.hpp"
 #include "meshes/shapes.hpp"
@@ -157,16 +161,37 @@ TEST_CASE("degenerate and inverted elements, duplicate and unused nodes are foun
   }
 }
 
-TEST_CASE("element_quality gives inspect_mesh's element checks") {
-  SurfaceMesh m = make_sphere(SphereBase::Icosahedron, 2);
+TEST_CASE("element_quality gives inspect_mesh's element checks, the same on 1 and 2 threads") {
+  SurfaceMesh m = make_sphere(SphereBase::Icosahedron, 5);  // 5120 elements: the parallel loop
   for (int i = 0; i < m.num_nodes(); ++i) m.x(i, 2) *= 1.0 + 0.2 * std::cos(3.0 * i);  // uneven
   m.x.row(m.elems[0][3]) = m.x.row(m.elems[0][2]) * 1.02;  // fold element 0: its mid node beyond a corner
-  const MeshReport a = inspect_mesh(m), b = element_quality(m);
+  const Tri6 d = m.elems[100];
+  m.x.row(d[1]) = m.x.row(d[0]);  // element 100 degenerate: its corners coincide
+  m.x.row(d[2]) = m.x.row(d[0]);
+  MeshReport q[2];
+#ifdef _OPENMP
+  const int saved = omp_get_max_threads();
+  for (int t = 0; t < 2; ++t) {
+    omp_set_num_threads(t + 1);
+    q[t] = element_quality(m);
+  }
+  omp_set_num_threads(saved);
+#else
+  q[0] = q[1] = element_quality(m);
+#endif
+  const MeshReport a = inspect_mesh(m);
   CHECK(a.inverted_elements >= 1);
-  CHECK(b.inverted_elements == a.inverted_elements);
-  CHECK(b.degenerate_elements == a.degenerate_elements);
-  CHECK(b.min_jacobian_ratio == a.min_jacobian_ratio);
-  CHECK(b.min_angle_deg == a.min_angle_deg);
-  CHECK(b.max_aspect_ratio == a.max_aspect_ratio);
-  CHECK(b.edge_length_ratio == a.edge_length_ratio);
+  CHECK(a.degenerate_elements >= 1);
+  for (const MeshReport& b : q) {
+    CHECK(b.inverted_elements == a.inverted_elements);
+    CHECK(b.degenerate_elements == a.degenerate_elements);
+    CHECK(b.min_jacobian_ratio == a.min_jacobian_ratio);
+    CHECK(b.min_angle_deg == a.min_angle_deg);
+    CHECK(b.max_angle_deg == a.max_angle_deg);
+    CHECK(b.max_aspect_ratio == a.max_aspect_ratio);
+    CHECK(b.min_edge == a.min_edge);
+    CHECK(b.max_edge == a.max_edge);
+    CHECK(b.edge_length_ratio == a.edge_length_ratio);
+  }
+  CHECK(q[0].faults == q[1].faults);  // the same elements named, in the same order
 }

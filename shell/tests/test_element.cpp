@@ -236,7 +236,8 @@ TEST_CASE("the q-space tangent equals the node-space AD tangent") {
   }
 }
 
-TEST_CASE("membrane energy of a homogeneously deformed sphere converges to the analytic neo-Hookean integral") {
+TEST_CASE(
+    "membrane energy of a homogeneously deformed sphere converges to the analytic neo-Hookean integral") {
   // A sphere mapped by a constant F (stretch, shear, compression: non-equibiaxial almost everywhere,
   // principal directions turning over the surface). On the unit sphere with normal n the surface
   // stretch has tr C_s = tr(F^T F) - n.F^T F n and det C_s = det(F^T F) n.(F^T F)^-1 n; membrane
@@ -245,18 +246,36 @@ TEST_CASE("membrane energy of a homogeneously deformed sphere converges to the a
   F << 1.4, 0.3, 0.0, 0.0, 0.8, 0.1, 0.1, 0.0, 0.9;
   const Eigen::Matrix3d M = F.transpose() * F, Mi = M.inverse();
   const double E = 3.0, h = 0.02;
-  double exact = 0;
-  const int nu = 800, np = 1600;  // midpoint rule in (cos theta, phi): smooth periodic integrand
-  for (int i = 0; i < nu; ++i) {
-    const double u = -1 + (i + 0.5) * 2.0 / nu, s = std::sqrt(1 - u * u);
-    for (int j = 0; j < np; ++j) {
-      const double ph = (j + 0.5) * 2 * M_PI / np;
-      const Eigen::Vector3d n(s * std::cos(ph), s * std::sin(ph), u);
-      const double tr = M.trace() - n.dot(M * n), det = M.determinant() * n.dot(Mi * n);
-      exact += E / 6 * (tr + 1 / det - 3) * (2.0 / nu) * (2 * M_PI / np);
+  // Gauss-Legendre in u = cos(theta) (nodes by Newton on P_n), the trapezoid rule in phi (periodic):
+  // both spectrally accurate for this smooth integrand; two sizes agree to round-off.
+  auto integral = [&](int nu, int np) {
+    double sum = 0;
+    for (int i = 0; i < nu; ++i) {
+      double u = std::cos(M_PI * (i + 0.75) / (nu + 0.5)), dp = 0;
+      for (int it = 0; it < 100; ++it) {
+        double p0 = 1, p1 = u;
+        for (int k = 2; k <= nu; ++k) {
+          const double p2 = ((2 * k - 1) * u * p1 - (k - 1) * p0) / k;
+          p0 = p1;
+          p1 = p2;
+        }
+        dp = nu * (u * p1 - p0) / (u * u - 1);
+        const double du = p1 / dp;
+        u -= du;
+        if (std::abs(du) < 1e-16) break;
+      }
+      const double wu = 2 / ((1 - u * u) * dp * dp), s = std::sqrt(1 - u * u);
+      for (int j = 0; j < np; ++j) {
+        const double ph = j * 2 * M_PI / np;
+        const Eigen::Vector3d n(s * std::cos(ph), s * std::sin(ph), u);
+        const double tr = M.trace() - n.dot(M * n), det = M.determinant() * n.dot(Mi * n);
+        sum += E / 6 * (tr + 1 / det - 3) * wu * (2 * M_PI / np);
+      }
     }
-  }
-  exact *= h;
+    return h * sum;
+  };
+  const double exact = integral(120, 240);
+  CHECK(std::abs(integral(80, 160) - exact) < 1e-13 * exact);
   double err[3];
   for (int r = 2; r <= 4; ++r) {
     ShellOptions o;
@@ -266,8 +285,10 @@ TEST_CASE("membrane energy of a homogeneously deformed sphere converges to the a
     const ShellModel model(meshes::make_sphere(meshes::SphereBase::Icosahedron, r), o);
     const Points x = model.reference().x * F.transpose();
     err[r - 2] = std::abs(model.energy(x) - exact) / exact;
-    MESSAGE("refine " << r << ": energy " << model.energy(x) << " against " << exact << ", relative error " << err[r - 2]);
+    MESSAGE("refine " << r << ": energy " << model.energy(x) << " against " << exact << ", relative error "
+                      << err[r - 2]);
   }
-  CHECK(err[2] < 2e-6);        // 3.9e-7 measured on 5120 elements
-  CHECK(err[1] / err[2] > 4);  // converging with the mesh (the P2 sphere's geometric error; ~10x per refinement)
+  CHECK(err[2] < 1e-6);  // 3.1e-7 measured on 5120 elements
+  CHECK(err[1] / err[2] >
+        8);  // converging with the mesh (the P2 sphere's geometric error: 16x per refinement)
 }
