@@ -132,15 +132,21 @@ void Integrator::build_local(const Points& X, double a) {
 Vec Integrator::local_solve(const Vec& r) const { return pc_->dense ? Vec(pc_->wdense.solve(r)) : Vec(pc_->wlu.solve(r)); }
 const Eigen::SparseMatrix<double>& Integrator::local_matrix() const { return pc_->W; }
 
+// W rebuilt for a new dt, when there is none, or every refresh_every steps; true if rebuilt.
+bool Integrator::refresh_local(const Points& x, double dt) {
+  const bool rebuild = !pc_->ready || std::abs(dt - last_dt_) > 1e-6 * dt || steps_since_refresh_ >= opt_.refresh_every;
+  if (rebuild) {
+    build_local(x, local_factor(dt));
+    last_dt_ = dt;
+  }
+  ++steps_since_refresh_;
+  return rebuild;
+}
+
 StepReport Integrator::rosenbrock3_step(Points& x, double dt) {
   StepReport rep;
   const long s0 = sys_.fluid_solves();
-  if (!pc_->ready || std::abs(dt - last_dt_) > 1e-6 * dt || steps_since_refresh_ >= opt_.refresh_every) {
-    build_local(x, local_factor(dt));
-    last_dt_ = dt;
-    rep.refactorised = true;
-  }
-  ++steps_since_refresh_;
+  rep.refactorised = refresh_local(x, dt);
   Vec k[4];
   Points U, xi;
   for (int i = 0; i < 4; ++i) {
@@ -174,12 +180,7 @@ StepReport Integrator::rosenbrock_step(Points& x, double dt) {
   if (opt_.kind == IntegratorKind::Rosenbrock3Exact) return rosenbrock3_step(x, dt);
   StepReport rep;
   const long s0 = sys_.fluid_solves();
-  if (!pc_->ready || std::abs(dt - last_dt_) > 1e-6 * dt || steps_since_refresh_ >= opt_.refresh_every) {
-    build_local(x, local_factor(dt));
-    last_dt_ = dt;
-    rep.refactorised = true;
-  }
-  ++steps_since_refresh_;
+  rep.refactorised = refresh_local(x, dt);
   Points U;
   sys_.marker_velocity(x, dt, U);
   const Vec k1 = local_solve(flat(U));

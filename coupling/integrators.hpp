@@ -75,6 +75,7 @@ public:
   // The local operator W = I + a c B K at X (jfnk_local, rosenbrock; c fitted at the first call) and
   // its solve, exposed for the tests.
   void build_local(const Points& X, double a);
+  bool refresh_local(const Points& x, double dt);
   Eigen::VectorXd local_solve(const Eigen::VectorXd& r) const;
   const Eigen::SparseMatrix<double>& local_matrix() const;
 

@@ -183,10 +183,7 @@ void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumula
 }
 
 void spread(const Stencil& s, const Points& F, fluid::MacField& f, std::array<int, 2>& nonzero) {
-  const fluid::Grid& g = s.grid();
-  const bool fresh = f.u.size() != g.size(fluid::Comp::U) || f.v.size() != g.size(fluid::Comp::V) ||
-                     f.w.size() != g.size(fluid::Comp::W);
-  spread_impl(s, F, f, false, fresh ? 0 : nonzero[0], fresh ? 0 : nonzero[1]);
+  spread_impl(s, F, f, false, nonzero[0], nonzero[1]);  // (a field of the wrong size is made anew, zero)
   const std::vector<int>& load = s.plane_load();
   int k0 = 0, k1 = int(load.size());
   while (k0 < k1 && load[std::size_t(k0)] == 0) ++k0;

@@ -121,8 +121,7 @@ void StokesFFT::run(const MacField& f, MacField& u, Field* p, const Walls& walls
   if (int(work_.size()) < T) work_.resize(T);
   for (int i = 0; i < T; ++i)
     if (work_[i].bz.size() != std::size_t(2 * nz) * nxh_) work_[i].resize(nz, nxh_);
-  if (int(scratch_.size()) < T) scratch_.resize(T);
-  for (int i = 0; i < T; ++i) scratch_[i].resize(fft_.chunk_reals());
+  ensure_scratch(T);
   const modes::Bands bands{nz,          nxh_,        1 / g.hz,    kx2_.data(), b0_.data(), b1_.data(),
                            b2_.data(),  dxr_.data(), dxs_.data(), gxr_.data(), gxs_.data()};
   const std::size_t plane = 2 * std::size_t(g.ny) * nxh_;  // in doubles
@@ -203,12 +202,16 @@ double StokesFFT::fft_floor_seconds(int repeats) {
   return std::min(batch, chunked);
 }
 
+void StokesFFT::ensure_scratch(int T) {
+  if (int(scratch_.size()) < T) scratch_.resize(T);
+  for (int i = 0; i < T; ++i) scratch_[i].resize(fft_.chunk_reals());
+}
+
 double StokesFFT::fft_io_seconds(const MacField& f, MacField& u, Field& p, int repeats) {
   if (u.u.size() != g_.size(Comp::U)) u = MacField(g_);
   p.resize(g_.cells());
   const int nc = fft_.chunks(), T = threads();
-  if (int(scratch_.size()) < T) scratch_.resize(T);
-  for (int i = 0; i < T; ++i) scratch_[i].resize(fft_.chunk_reals());
+  ensure_scratch(T);
   return median_seconds(repeats, [&] {
 #pragma omp parallel num_threads(T)
     {

@@ -43,6 +43,7 @@ public:
 private:
  void run(const MacField& f, MacField& u, Field* p, const Walls& walls, const Field* q);
  void forward_chunk(int c, const double* in, CField& out) const;
+ void ensure_scratch(int T);  // one chunk of reals per thread
  void solve_mode0(const Walls& walls, double scale, bool has_q);
 
  Grid g_;

@@ -2,7 +2,7 @@
 set(MESHES_SOURCES surface_mesh.cpp triangle_quadrature.cpp p2_basis.cpp sphere.cpp shapes.cpp geometry.cpp
     checks.cpp vtk.cpp control_mesh.cpp loop_patch.cpp)
 set(MESHES_HEADERS surface_mesh.hpp triangle_quadrature.hpp p2_basis.hpp sphere.hpp shapes.hpp geometry.hpp
-    checks.hpp vtk.hpp control_mesh.hpp loop_patch.hpp)
+    checks.hpp vtk.hpp control_mesh.hpp loop_patch.hpp parallel.hpp)
 if(CAPSFLOW_WITH_GMSH)
   list(APPEND MESHES_SOURCES gmsh_io.cpp)
   list(APPEND MESHES_HEADERS gmsh_io.hpp)

@@ -11,6 +11,7 @@
 #include "meshes/geometry.hpp"
 #include "meshes/p2_basis.hpp"
 #include "meshes/triangle_quadrature.hpp"
+#include "meshes/parallel.hpp"
 
 namespace capsflow::meshes {
 namespace {
@@ -163,8 +164,7 @@ void check_elements(const SurfaceMesh& m, MeshReport& r) {
   };
   const int ne = m.num_elements();
   std::vector<Element> el(static_cast<std::size_t>(ne));
-  constexpr int kParallelMinElements = 2000;  // below, a parallel region costs more than it saves
-#pragma omp parallel for schedule(static) if (ne >= kParallelMinElements)
+#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
   for (int e = 0; e < ne; ++e) {
     Element& E = el[static_cast<std::size_t>(e)];
     const Eigen::Matrix<double, 6, 3> X = m.element_nodes(e);

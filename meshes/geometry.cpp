@@ -8,6 +8,7 @@
 
 #include "common/error.hpp"
 #include "meshes/p2_basis.hpp"
+#include "meshes/parallel.hpp"
 #include "meshes/triangle_quadrature.hpp"
 
 namespace capsflow::meshes {
@@ -26,22 +27,29 @@ struct TabulatedRule {
   }
 };
 
-// Calls f(x, n, w) at every quadrature point of every element, n = a_1 x a_2 (not normalised).
+// Position x and n = a_1 x a_2 (not normalised) at a tabulated point of an element with nodes X.
+void point_at(const Eigen::Matrix<double, 6, 3>& X, const P2Values& v, Eigen::Vector3d& x, Eigen::Vector3d& n) {
+  Eigen::Vector3d a1 = Eigen::Vector3d::Zero(), a2 = a1;
+  x.setZero();
+  for (int I = 0; I < 6; ++I) {
+    const Eigen::Vector3d xi = X.row(I).transpose();
+    x += v.N[I] * xi;
+    a1 += v.dN[0][I] * xi;
+    a2 += v.dN[1][I] * xi;
+  }
+  n = a1.cross(a2);
+}
+
+// Calls f(x, n, w) at every quadrature point of every element.
 template <class F>
 void for_each_point(const SurfaceMesh& m, int degree, F&& f) {
   const TabulatedRule rule(degree);
+  Eigen::Vector3d x, n;
   for (int e = 0; e < m.num_elements(); ++e) {
     const Eigen::Matrix<double, 6, 3> X = m.element_nodes(e);
     for (std::size_t q = 0; q < rule.w.size(); ++q) {
-      const P2Values& v = rule.v[q];
-      Eigen::Vector3d x = Eigen::Vector3d::Zero(), a1 = x, a2 = x;
-      for (int I = 0; I < 6; ++I) {
-        const Eigen::Vector3d xi = X.row(I).transpose();
-        x += v.N[I] * xi;
-        a1 += v.dN[0][I] * xi;
-        a2 += v.dN[1][I] * xi;
-      }
-      f(x, a1.cross(a2), rule.w[q]);
+      point_at(X, rule.v[q], x, n);
+      f(x, n, rule.w[q]);
     }
   }
 }
@@ -125,34 +133,21 @@ MassProperties mass_properties(const SurfaceMesh& m) {
   const Eigen::Vector3d o = m.x.colwise().mean().transpose();
   constexpr int K = 11;  // A, V, s (3), S (xx, yy, zz, xy, xz, yz)
   std::vector<double> part(std::size_t(ne) * K);
-  constexpr int kParallelMinElements = 2000;  // below, a parallel region costs more than it saves
-  auto point = [](const Eigen::Matrix<double, 6, 3>& X, const P2Values& v, Eigen::Vector3d& x,
-                  Eigen::Vector3d& n) {
-    Eigen::Vector3d a1 = Eigen::Vector3d::Zero(), a2 = a1;
-    x.setZero();
-    for (int I = 0; I < 6; ++I) {
-      const Eigen::Vector3d xi = X.row(I).transpose();
-      x += v.N[I] * xi;
-      a1 += v.dN[0][I] * xi;
-      a2 += v.dN[1][I] * xi;
-    }
-    n = a1.cross(a2);
-  };
-#pragma omp parallel for schedule(static) if (ne >= kParallelMinElements)
+#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
   for (int e = 0; e < ne; ++e) {
     const Eigen::Matrix<double, 6, 3> X = m.element_nodes(e);
     Eigen::Vector3d x, n;
     double* q = part.data() + std::size_t(e) * K;
     double A = 0;
     for (std::size_t i = 0; i < ra.w.size(); ++i) {
-      point(X, ra.v[i], x, n);
+      point_at(X, ra.v[i], x, n);
       A += ra.w[i] * n.norm();
     }
     double V = 0;
     Eigen::Vector3d s = Eigen::Vector3d::Zero();
     Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
     for (std::size_t i = 0; i < rv.w.size(); ++i) {
-      point(X, rv.v[i], x, n);
+      point_at(X, rv.v[i], x, n);
       const Eigen::Vector3d y = x - o;
       const double yn = rv.w[i] * y.dot(n);
       V += yn / 3.0;
