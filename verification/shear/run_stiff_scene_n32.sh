@@ -16,13 +16,7 @@ PY=${PYTHON:-/usr/bin/python3}
 mkdir -p "$OUT"
 base=(apps/scenes/sphere_nh_G0.1.toml --set flow.n=32 --set capsule.refine=2 --set shell.G=0.001
       --set time.t_end=1 --set time.vtk_every=0 --set time.output_every=0.1)
-run() {  # name, extra settings
-  local name=$1; shift
-  [ -f "$OUT/$name/summary.json" ] && { echo "  $name: done"; return; }
-  echo "  $name"
-  "$EXE" shear "${base[@]}" "$@" --out "$OUT/$name" -q --no-plot > "$OUT/$name.log" 2>&1 || echo "  $name: exit $?"
-  rm -rf "$OUT/$name/snapshots" "$OUT/$name/checkpoint.bin" "$OUT/$name"/*.pvd "$OUT/$name"/*.png
-}
+source verification/shear/stiff_scene_common.sh
 fixed() { echo --set time.adaptive=false --set time.dt=$1; }
 run reference --set 'time.integrator="rk2"' $(fixed 0.001)
 run rk2_adaptive_1e-3 --set 'time.integrator="rk2"' --set time.adaptive=true --set time.tolerance=1e-3
