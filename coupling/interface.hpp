@@ -45,6 +45,9 @@ public:
   // A hint before set_viscosity: the field differs from the exterior viscosity only on the cell
   // planes [k0, k1) (a solver may then update only those and the previous field's planes).
   virtual void set_viscosity_planes(int /*k0*/, int /*k1*/) {}
+  // A hint before the next solve: f vanishes off the cell planes [k0, k1) (u, v) and the face
+  // planes [k0, k1] (w); a solver may then skip the others without scanning them.
+  virtual void set_force_planes(int /*k0*/, int /*k1*/) {}
   virtual long solves() const = 0;    // number of solves so far (cost accounting)
   // Uniform-viscosity solves inside them (variable viscosity: Krylov iterations); = solves() otherwise.
   virtual long uniform_solves() const { return solves(); }

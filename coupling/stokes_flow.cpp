@@ -7,6 +7,7 @@
 
 #include "common/error.hpp"
 #include "common/profile.hpp"
+#include "fluid/threads.hpp"
 
 namespace capsflow::coupling {
 
@@ -76,9 +77,10 @@ void SteadyStokesFlow::solve(const fluid::MacField& f, double, fluid::MacField& 
                                   " iterations, residual " + std::to_string(r.rel_residual) + ")");
   } else if (wk1_ > 0) {
     ++uniform_solves_;
-    win_->solve_velocity(f, u);  // the coupling needs no pressure
+    win_->solve_velocity(f, u, fk0_, fk1_);  // the coupling needs no pressure
     if (background) {  // + the Couette flow of the walls (the exact solution for f = 0)
       const std::size_t plane = g_.plane();
+#pragma omp parallel for num_threads(fluid::threads()) schedule(static)
       for (int k = wk0_; k < wk1_; ++k) {
         const double uk = walls.u_bottom + (walls.u_top - walls.u_bottom) * (k + 0.5) / g_.nz;
         for (std::size_t n = std::size_t(k) * plane; n < std::size_t(k + 1) * plane; ++n) u.u[n] += uk;
@@ -88,6 +90,7 @@ void SteadyStokesFlow::solve(const fluid::MacField& f, double, fluid::MacField& 
     ++uniform_solves_;
     fft_.solve_velocity(f, u, walls);
   }
+  fk0_ = fk1_ = 0;  // the hint holds for one solve
 }
 
 void SteadyStokesFlow::save_state(std::ostream& os) const {

@@ -35,6 +35,7 @@ public:
   // Variable viscosity (cell centred); nullptr returns to the uniform solve.
   bool set_viscosity(const fluid::Field* mu) override;
   void set_viscosity_planes(int k0, int k1) override { mk0_ = k0, mk1_ = k1; }
+  void set_force_planes(int k0, int k1) override { fk0_ = k0, fk1_ = k1; }
   int last_krylov_iterations() const { return last_krylov_; }
 
 private:
@@ -52,6 +53,7 @@ private:
   int wk0_ = 0, wk1_ = 0;                    // window of cell planes (wk1_ = 0: none)
   bool use_window_ = true, use_warm_ = true;
   int mk0_ = 0, mk1_ = -1;  // planes of the next viscosity field (-1: the whole box)
+  int fk0_ = 0, fk1_ = 0;   // planes of the next force field (fk1_ <= fk0_: unknown, scanned)
   std::unique_ptr<fluid::StokesWindow> win_;  // lambda = 1 solves on the window
   void apply_window();
 };
