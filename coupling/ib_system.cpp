@@ -66,7 +66,9 @@ void IBSystem::update_viscosity(const Points& X) {
 
 void IBSystem::set_region(const Points& X) {
   const double reach = kernel_reach(kernel_) * flow_.grid().hz;
-  flow_.set_region(X.col(2).minCoeff() - reach, X.col(2).maxCoeff() + reach);
+  const double ry = kernel_reach(kernel_) * flow_.grid().hy;
+  flow_.set_region(X.col(2).minCoeff() - reach, X.col(2).maxCoeff() + reach, X.col(1).minCoeff() - ry,
+                   X.col(1).maxCoeff() + ry);
 }
 
 void IBSystem::marker_velocity(const Points& X, double dt, Points& U) {

@@ -53,10 +53,11 @@ public:
   virtual long uniform_solves() const { return solves(); }
   // Relative residual of iterative (variable-viscosity) solves; ignored by direct ones.
   virtual void set_tolerance(double /*rtol*/) {}
-  // The caller reads u only at heights zmin <= z <= zmax, and f vanishes outside them (the reach
-  // of the markers' kernels). A steady solver may then solve on those planes only (a window) and
-  // leave the rest of u stale. Default: the whole field.
-  virtual void set_region(double /*zmin*/, double /*zmax*/) {}
+  // The caller reads u only at heights zmin <= z <= zmax and at ymin <= y <= ymax (y periodic: the
+  // range may cross the box's seam), and f vanishes outside them (the reach of the markers'
+  // kernels). A steady solver may then solve on those planes only (a window), transform only those
+  // rows, and leave the rest of u stale. Default: the whole field.
+  virtual void set_region(double /*zmin*/, double /*zmax*/, double /*ymin*/, double /*ymax*/) {}
   // Committed state for checkpoints (steady solvers have none).
   virtual void save_state(std::ostream& /*os*/) const {}
   virtual void load_state(std::istream& /*is*/) {}

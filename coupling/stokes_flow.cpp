@@ -35,8 +35,9 @@ bool SteadyStokesFlow::set_viscosity(const fluid::Field* mu) {
 // Cell planes the caller needs (the variable-viscosity solve widens its own window to the reach of
 // the viscosity); a new window only when the need leaves the current one, then with 2 planes to
 // spare; none when it would span most of the box.
-void SteadyStokesFlow::set_region(double zmin, double zmax) {
+void SteadyStokesFlow::set_region(double zmin, double zmax, double ymin, double ymax) {
   if (!use_window_) return;
+  set_rows(ymin, ymax);
   const double z0 = g_.z0(), hz = g_.hz;
   const int k0 = int(std::floor((zmin - z0) / hz)) - 1, k1 = int(std::ceil((zmax - z0) / hz)) + 1;
   if (wk1_ > 0 && k0 >= wk0_ && k1 <= wk1_) return;
@@ -48,6 +49,21 @@ void SteadyStokesFlow::set_region(double zmin, double zmax) {
     wk1_ = n1;
   }
   apply_window();
+}
+
+// Rows j (cell centres at (j + 1/2) hy, v faces at j hy) that a kernel reaching ymin..ymax touches,
+// one spare row either side, rounded out to multiples of 4; none (all rows) beyond 3/5 of the box.
+void SteadyStokesFlow::set_rows(double ymin, double ymax) {
+  const int ny = g_.ny;
+  int j0 = int(std::floor(ymin / g_.hy - 0.5)) - 1, j1 = int(std::floor(ymax / g_.hy)) + 2;
+  j0 = 4 * int(std::floor(j0 / 4.0));
+  j1 = 4 * int(std::ceil(j1 / 4.0));
+  if (!(std::isfinite(ymin) && std::isfinite(ymax)) || g_.nx % 2 != 0 || 5 * (j1 - j0) > 3 * ny) {
+    ry0_ = ry1_ = 0;
+    return;
+  }
+  ry0_ = ((j0 % ny) + ny) % ny;
+  ry1_ = ry0_ + (j1 - j0);
 }
 
 void SteadyStokesFlow::apply_window() {
@@ -77,13 +93,19 @@ void SteadyStokesFlow::solve(const fluid::MacField& f, double, fluid::MacField& 
                                   " iterations, residual " + std::to_string(r.rel_residual) + ")");
   } else if (wk1_ > 0) {
     ++uniform_solves_;
-    win_->solve_velocity(f, u, fk0_, fk1_);  // the coupling needs no pressure
+    const bool rows = ry1_ > ry0_;
+    if (rows) win_->set_rows(ry0_, ry1_, ry0_, ry1_);  // (plans only for a new range)
+    win_->solve_velocity(f, u, fk0_, fk1_, rows);  // the coupling needs no pressure
     if (background) {  // + the Couette flow of the walls (the exact solution for f = 0)
-      const std::size_t plane = g_.plane();
+      const int ny = g_.ny, j0 = rows ? ry0_ : 0, j1 = rows ? ry1_ : ny;
+      const std::size_t nx = g_.nx;
 #pragma omp parallel for num_threads(fluid::threads()) schedule(static)
       for (int k = wk0_; k < wk1_; ++k) {
         const double uk = walls.u_bottom + (walls.u_top - walls.u_bottom) * (k + 0.5) / g_.nz;
-        for (std::size_t n = std::size_t(k) * plane; n < std::size_t(k + 1) * plane; ++n) u.u[n] += uk;
+        for (int jj = j0; jj < j1; ++jj) {
+          const std::size_t b = (std::size_t(k) * ny + std::size_t(jj % ny)) * nx;
+          for (std::size_t n = b; n < b + nx; ++n) u.u[n] += uk;
+        }
       }
     }
   } else {

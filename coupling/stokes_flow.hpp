@@ -6,6 +6,9 @@
 // Walls move with the imposed shear u = (shear_rate z, 0, 0). With set_region() the solves run on
 // a window of z-planes around the capsule (fluid::StokesWindow, and StokesVarMu's window): the
 // velocity is exact there and stale elsewhere; the window grows only when the capsule leaves it.
+// At uniform viscosity the window's x-transforms also run on the capsule's rows (y) only
+// (fluid::PlaneRowsFFT): the range rounded out to multiples of 4 rows, so that it depends on the
+// markers alone (a resumed run picks the same rows) and changes rarely.
 #include <memory>
 
 #include "coupling/interface.hpp"
@@ -26,7 +29,10 @@ public:
   long solves() const override { return solves_; }
   long uniform_solves() const override { return uniform_solves_; }
   void set_tolerance(double rtol) override;
-  void set_region(double zmin, double zmax) override;
+  void set_region(double zmin, double zmax, double ymin, double ymax) override;
+  // current cyclic range of rows [r0, r1) of the window solves (r1 = 0: all rows)
+  int rows_r0() const { return ry0_; }
+  int rows_r1() const { return ry1_; }
   // current window of cell planes [k0, k1) (k1 = 0: the whole box)
   int window_k0() const { return wk0_; }
   int window_k1() const { return wk1_; }
@@ -51,11 +57,13 @@ private:
   double rtol_ = 1e-8;
   int warm_ = -1;  // background flag of the solve the warm state belongs to (-1: none)
   int wk0_ = 0, wk1_ = 0;                    // window of cell planes (wk1_ = 0: none)
+  int ry0_ = 0, ry1_ = 0;                    // cyclic range of rows of the window solves (ry1_ = 0: all)
   bool use_window_ = true, use_warm_ = true;
   int mk0_ = 0, mk1_ = -1;  // planes of the next viscosity field (-1: the whole box)
   int fk0_ = 0, fk1_ = 0;   // planes of the next force field (fk1_ <= fk0_: unknown, scanned)
   std::unique_ptr<fluid::StokesWindow> win_;  // lambda = 1 solves on the window
   void apply_window();
+  void set_rows(double ymin, double ymax);
 };
 
 }  // namespace capsflow::coupling

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <cstring>
 #include <mutex>
+#include <string>
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -168,7 +169,7 @@ PlaneRowsFFT::PlaneRowsFFT(const Grid& g, bool measure)
 }
 
 void PlaneRowsFFT::clear_x() {
-  for (void** p : {&xf_[0], &xf_[1], &xb_[0], &xb_[1]}) {
+  for (void** p : {&xf_[0], &xf_[1], &xb_[0], &xb_[1], &xf2_[0], &xf2_[1], &xb2_[0], &xb2_[1]}) {
     if (*p) fftw_destroy_plan(static_cast<fftw_plan>(*p));
     *p = nullptr;
   }
@@ -181,23 +182,38 @@ PlaneRowsFFT::~PlaneRowsFFT() {
     if (p) fftw_destroy_plan(static_cast<fftw_plan>(p));
 }
 
+// A cyclic range [r0, r1) (0 <= r0 < ny, r0 < r1 <= r0 + ny): the rows r0..min(r1, ny)-1 and,
+// when it wraps, 0..r1-ny-1.
 void PlaneRowsFFT::set_rows(int in0, int in1, int out0, int out1) {
   if (ready() && in0 == in0_ && in1 == in1_ && out0 == out0_ && out1 == out1_) return;
-  if (nx_ % 2 != 0 || in0 < 0 || in1 > ny_ || in1 <= in0 || out0 < 0 || out1 > ny_ || out1 <= out0)
-    throw Error("fluid::PlaneRowsFFT: bad rows or odd nx");
+  if (nx_ % 2 != 0 || in0 < 0 || in0 >= ny_ || in1 <= in0 || in1 > in0 + ny_ || out0 < 0 || out0 >= ny_ ||
+      out1 <= out0 || out1 > out0 + ny_)
+    throw Error("fluid::PlaneRowsFFT: bad rows (" + std::to_string(in0) + ", " + std::to_string(in1) + ", " +
+                std::to_string(out0) + ", " + std::to_string(out1) + ") for ny = " + std::to_string(ny_) +
+                " or odd nx = " + std::to_string(nx_));
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());
   fftw_setup_threads();
   clear_x();
   in0_ = in0, in1_ = in1, out0_ = out0, out1_ = out1;
   const int pr = nx_ * ny_, ps = ny_ * nxh_;
+  const int fa = std::min(in1, ny_) - in0, fb = in1 - ny_, ba = std::min(out1, ny_) - out0, bb = out1 - ny_;
   double* r = fftw_alloc_real(2 * std::size_t(pr));
   fftw_complex* c = fftw_alloc_complex(2 * std::size_t(ps));
   fftw_plan_with_nthreads(1);
+  const fftw_iodim dim{nx_, 1, 1};
   for (int i = 0; i < 2; ++i) {
-    const fftw_iodim dim{nx_, 1, 1};
-    const fftw_iodim mf[2] = {{in1 - in0, nx_, nxh_}, {i + 1, pr, ps}}, mb[2] = {{out1 - out0, nxh_, nx_}, {i + 1, ps, pr}};
-    xf_[i] = fftw_plan_guru_dft_r2c(1, &dim, 2, mf, r, c, flags_);
-    xb_[i] = fftw_plan_guru_dft_c2r(1, &dim, 2, mb, c, r, flags_);
+    auto fwd = [&](int rows) {
+      const fftw_iodim m[2] = {{rows, nx_, nxh_}, {i + 1, pr, ps}};
+      return fftw_plan_guru_dft_r2c(1, &dim, 2, m, r, c, flags_);
+    };
+    auto bwd = [&](int rows) {
+      const fftw_iodim m[2] = {{rows, nxh_, nx_}, {i + 1, ps, pr}};
+      return fftw_plan_guru_dft_c2r(1, &dim, 2, m, c, r, flags_);
+    };
+    xf_[i] = fwd(fa);
+    xb_[i] = bwd(ba);
+    if (fb > 0) xf2_[i] = fwd(fb);
+    if (bb > 0) xb2_[i] = bwd(bb);
   }
   fftw_plan_with_nthreads(threads());
   fftw_free(r);
@@ -206,12 +222,16 @@ void PlaneRowsFFT::set_rows(int in0, int in1, int out0, int out1) {
 
 void PlaneRowsFFT::forward(int m, const double* in, cplx* out) const {
   const std::size_t ps = std::size_t(ny_) * nxh_;
+  const int wrap = std::max(0, in1_ - ny_);  // rows 0..wrap-1 are in the range too
   for (int k = 0; k < m; ++k) {
-    std::fill(out + k * ps, out + k * ps + std::size_t(in0_) * nxh_, cplx(0.0));
-    std::fill(out + k * ps + std::size_t(in1_) * nxh_, out + (k + 1) * ps, cplx(0.0));
+    cplx* o = out + k * ps;
+    std::fill(o + std::size_t(wrap) * nxh_, o + std::size_t(in0_) * nxh_, cplx(0.0));
+    if (in1_ < ny_) std::fill(o + std::size_t(in1_) * nxh_, o + ps, cplx(0.0));
   }
   fftw_execute_dft_r2c(static_cast<fftw_plan>(xf_[m - 1]), const_cast<double*>(in) + std::size_t(in0_) * nx_,
                        reinterpret_cast<fftw_complex*>(out + std::size_t(in0_) * nxh_));
+  if (xf2_[m - 1])
+    fftw_execute_dft_r2c(static_cast<fftw_plan>(xf2_[m - 1]), const_cast<double*>(in), reinterpret_cast<fftw_complex*>(out));
   auto* o = reinterpret_cast<fftw_complex*>(out);
   fftw_execute_dft(static_cast<fftw_plan>(yf_[m - 1]), o, o);
 }
@@ -220,6 +240,7 @@ void PlaneRowsFFT::backward(int m, cplx* in, double* out) const {
   auto* c = reinterpret_cast<fftw_complex*>(in);
   fftw_execute_dft(static_cast<fftw_plan>(yb_[m - 1]), c, c);
   fftw_execute_dft_c2r(static_cast<fftw_plan>(xb_[m - 1]), c + std::size_t(out0_) * nxh_, out + std::size_t(out0_) * nx_);
+  if (xb2_[m - 1]) fftw_execute_dft_c2r(static_cast<fftw_plan>(xb2_[m - 1]), c, out);
 }
 
 void stream_copy(double* dst, const double* src, std::size_t n) {

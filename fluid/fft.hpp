@@ -76,8 +76,10 @@ public:
 // 2D FFTs of one or two planes with the x-transforms restricted to a range of rows (y): forward
 // from the input rows [in0, in1) (the others taken as zero, not read), backward to the output rows
 // [out0, out1) (the others not written); the y-transforms are full. For a field whose support and
-// whose needed values span a fraction of the rows, most of the x-work goes. Plans for the row
-// counts are made by set_rows (not while transforms run); nx must be even (16-byte aligned rows).
+// whose needed values span a fraction of the rows, most of the x-work goes. The ranges are cyclic
+// (0 <= r0 < ny, r0 < r1 <= r0 + ny; rows r1 - ny.. wrap to 0..): a capsule across the periodic
+// seam. Plans for the row counts are made by set_rows (not while transforms run); nx must be even
+// (16-byte aligned rows).
 class PlaneRowsFFT {
 public:
   explicit PlaneRowsFFT(const Grid& g, bool measure = true);
@@ -98,6 +100,8 @@ private:
   void* yb_[2] = {nullptr, nullptr};
   void* xf_[2] = {nullptr, nullptr};  // x-transforms of the rows
   void* xb_[2] = {nullptr, nullptr};
+  void* xf2_[2] = {nullptr, nullptr};  // the wrapped parts (rows from 0), if any
+  void* xb2_[2] = {nullptr, nullptr};
 };
 
 // Off: the backward transforms with a scratch write straight to their output as before (for

@@ -130,3 +130,32 @@ TEST_CASE("W = I + a c B K: assembled as the operators act, and its factorisatio
     CHECK((back - x).norm() < 1e-10 * x.norm());
   }
 }
+
+TEST_CASE("steady flow on a window of planes and rows: the whole box's marker velocities, across the periodic seam too") {
+  Scene s = small_scene(2);
+  s.n = 32;
+  CapsuleBody body = make_capsule_body(s, scene_capsule_mesh(s), scene_shell_options(s));
+  const fluid::Grid g(s.n, s.n, s.n, s.box, s.box, s.box);
+  for (const double y0 : {0.0, 5.0}) {  // the capsule at the box's centre, and moved onto the seam y = 10 = 0
+    CAPTURE(y0);
+    Points X = body.markers0;
+    X.col(0) += 0.2 * X.col(2);  // deformed: nonzero elastic forces
+    X.col(1).array() += y0;
+    Points U[2];
+    for (int w = 0; w < 2; ++w) {
+      SteadyStokesFlow flow(g, 1.0, 1.0);
+      flow.use_window(w == 1);
+      IBSystem sys(*body.structure, flow);
+      sys.set_kernel(Kernel::DivFree);
+      sys.marker_velocity(X, 0.0, U[w]);
+      sys.marker_velocity(X, 0.0, U[w]);  // a second solve on the same window and rows
+      if (w == 1) {
+        CHECK(flow.window_k1() > flow.window_k0());
+        CHECK(flow.rows_r1() > flow.rows_r0());
+        CHECK(5 * (flow.rows_r1() - flow.rows_r0()) <= 3 * g.ny);
+        CHECK((flow.rows_r1() > g.ny) == (y0 == 5.0));  // the rows wrap
+      }
+    }
+    CHECK((U[1] - U[0]).lpNorm<Eigen::Infinity>() <= 1e-12 * U[0].lpNorm<Eigen::Infinity>());
+  }
+}

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <random>
 
+#include "common/error.hpp"
 #include "fluid/operators.hpp"
 #include "fluid/stokes_banded.hpp"
 #include "fluid/stokes_fft.hpp"
@@ -237,38 +238,49 @@ TEST_CASE("stokes window: bitwise the same solution on 1 and 2 threads and with 
 
 TEST_CASE("stokes window on rows: a force on a band of rows gives the full solve's solution on the output rows") {
   const Grid g(12, 16, 20, 1.3, 1.1, 2.0);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> U(-1, 1);
-  StokesFFT full(g, 0.0, 0.7, false);
-  StokesWindow win(g, 0.7, false);
-  const int k0 = 5, k1 = 13, in0 = 4, in1 = 9, out0 = 3, out1 = 11;
-  win.set_window(k0, k1);
-  win.set_rows(in0, in1, out0, out1);
-  MacField f(g);
-  for (int c = 0; c < 3; ++c)
-    for (int k = (c == 2 ? std::max(k0, 1) : k0); k < (c == 2 ? k1 + 1 : k1); ++k)
-      for (int j = in0; j < in1; ++j)
-        for (int i = 0; i < g.nx; ++i) f[c][g.idx(i, j, k)] = U(rng);
-  MacField uf, uw(g);
-  Field pf, pw(g.cells(), 123.0);
-  full.solve(f, uf, pf);
-  for (int hint = 0; hint < 2; ++hint) {  // without and with the force's planes named
-    CAPTURE(hint);
-    std::fill(pw.begin(), pw.end(), 123.0);
-    win.solve(f, uw, pw, hint ? k0 : 0, hint ? k1 : 0, true);
-    double du = 0, dp = 0;
+  const int ny = g.ny;
+  const int k0 = 5, k1 = 13;
+  struct Rows {
+    int in0, in1, out0, out1;
+  };
+  // a band inside the plane, and one across the periodic seam (rows 13..15, 0..2 in; 12..15, 0..3 out)
+  for (const Rows r : {Rows{4, 9, 3, 11}, Rows{13, 19, 12, 20}}) {
+    CAPTURE(r.in0);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> U(-1, 1);
+    StokesFFT full(g, 0.0, 0.7, false);
+    StokesWindow win(g, 0.7, false);
+    win.set_window(k0, k1);
+    win.set_rows(r.in0, r.in1, r.out0, r.out1);
+    MacField f(g);
     for (int c = 0; c < 3; ++c)
-      for (int k = k0; k < (c == 2 ? k1 + 1 : k1); ++k)
-        for (int j = out0; j < out1; ++j)
-          for (int i = 0; i < g.nx; ++i) du = std::max(du, std::abs(uw[c][g.idx(i, j, k)] - uf[c][g.idx(i, j, k)]));
-    for (int k = k0; k < k1; ++k)
-      for (int j = out0; j < out1; ++j)
-        for (int i = 0; i < g.nx; ++i) dp = std::max(dp, std::abs(pw[g.idx(i, j, k)] - pf[g.idx(i, j, k)]));
-    CHECK(du < 1e-12 * uf.max_abs());
-    CHECK(dp < 1e-12 * max_abs(pf));
-    CHECK(pw[g.idx(0, out1, k0)] == 123.0);  // rows outside the output rows are not written
-    CHECK(pw[g.idx(0, out0 - 1, k0)] == 123.0);
+      for (int k = (c == 2 ? std::max(k0, 1) : k0); k < (c == 2 ? k1 + 1 : k1); ++k)
+        for (int j = r.in0; j < r.in1; ++j)
+          for (int i = 0; i < g.nx; ++i) f[c][g.idx(i, j % ny, k)] = U(rng);
+    MacField uf, uw(g);
+    Field pf, pw(g.cells(), 123.0);
+    full.solve(f, uf, pf);
+    for (int hint = 0; hint < 2; ++hint) {  // without and with the force's planes named
+      CAPTURE(hint);
+      std::fill(pw.begin(), pw.end(), 123.0);
+      win.solve(f, uw, pw, hint ? k0 : 0, hint ? k1 : 0, true);
+      double du = 0, dp = 0;
+      for (int c = 0; c < 3; ++c)
+        for (int k = k0; k < (c == 2 ? k1 + 1 : k1); ++k)
+          for (int j = r.out0; j < r.out1; ++j)
+            for (int i = 0; i < g.nx; ++i)
+              du = std::max(du, std::abs(uw[c][g.idx(i, j % ny, k)] - uf[c][g.idx(i, j % ny, k)]));
+      for (int k = k0; k < k1; ++k)
+        for (int j = r.out0; j < r.out1; ++j)
+          for (int i = 0; i < g.nx; ++i) dp = std::max(dp, std::abs(pw[g.idx(i, j % ny, k)] - pf[g.idx(i, j % ny, k)]));
+      CHECK(du < 1e-12 * uf.max_abs());
+      CHECK(dp < 1e-12 * max_abs(pf));
+      CHECK(pw[g.idx(0, r.out1 % ny, k0)] == 123.0);  // rows outside the output rows are not written
+      CHECK(pw[g.idx(0, r.out0 - 1, k0)] == 123.0);
+    }
   }
+  StokesWindow win(g, 0.7, false);
+  CHECK_THROWS_WITH_AS(win.set_rows(3, 20, 3, 8), doctest::Contains("bad rows"), capsflow::Error);  // longer than ny
 }
 
 TEST_CASE(
