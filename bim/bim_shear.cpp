@@ -1,5 +1,6 @@
 #include "bim/bim_shear.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -16,6 +17,8 @@
 #include "common/error.hpp"
 #include "coupling/capsule_body.hpp"
 #include "coupling/diagnostics.hpp"
+#include "coupling/shell_structure.hpp"
+#include "shell/tensions.hpp"
 #include "meshes/triangle_quadrature.hpp"
 
 namespace capsflow::bim {
@@ -27,14 +30,16 @@ using Clock = std::chrono::steady_clock;
 
 struct Row {
   double t, D, theta, dV, dA, energy, wall;
+  double t_min, compressed;  // smallest principal tension / Gs; area fraction below -0.05 Gs
 };
 
 std::string csv(const std::vector<Row>& rows) {
   std::ostringstream os;
-  os << std::setprecision(10) << "t,D_xz,theta_over_pi,volume_change,area_change,energy,wall_s\n";
+  os << std::setprecision(10)
+     << "t,D_xz,theta_over_pi,volume_change,area_change,energy,wall_s,min_tension_over_Gs,compressed_area_fraction\n";
   for (const Row& r : rows)
     os << r.t << ',' << r.D << ',' << r.theta / M_PI << ',' << r.dV << ',' << r.dA << ',' << r.energy << ','
-       << r.wall << '\n';
+       << r.wall << ',' << r.t_min << ',' << r.compressed << '\n';
   return os.str();
 }
 
@@ -71,6 +76,26 @@ nlohmann::json run_bim_shear(const coupling::Scene& scene, const BimShearOptions
     throw Error("--membrane: expected shell or flat, got '" + opt.membrane + "'");
   }
   const coupling::CapsuleDiagnostics diag(body.surface);
+  // Compression of the membrane (where it would buckle): the smallest principal tension and the
+  // area below -0.05 Gs, of the membrane that carries the load (Gs = Es / 3, neo-Hookean).
+  const auto* shell_body = dynamic_cast<const coupling::ShellStructure*>(body.structure.get());
+  const double Gs = (scene.law == "skalak" ? 0.5 : 1.0 / 3.0) / scene.G;
+  auto compression = [&](const Points& X, double& t_min, double& fraction) {
+    double a_tot = 0, a_comp = 0;
+    t_min = 0;
+    auto add = [&](double t2, double area) {
+      t_min = std::min(t_min, t2 / Gs);
+      a_tot += area;
+      if (t2 < -0.05 * Gs) a_comp += area;
+    };
+    if (flat)
+      for (const FlatMembrane::Tension& t : flat->principal_tensions(X)) add(t.t2, t.area);
+    else if (shell_body)
+      for (const shell::ElementTensions& t : shell::principal_tensions(shell_body->model(), X)) add(t.t2, t.area);
+    else
+      t_min = NAN;
+    fraction = a_tot > 0 ? a_comp / a_tot : NAN;
+  };
   const SingleLayer S(body.surface, opt.quadrature);
   SurfaceDensity density(body.surface);
   const double z0 = diag.reference_centroid().z();
@@ -104,8 +129,10 @@ nlohmann::json run_bim_shear(const coupling::Scene& scene, const BimShearOptions
   std::string why;
   auto record = [&](double t) {
     coupling::CapsuleReport r;
+    double t_min = NAN, compressed = NAN;
     try {
       r = diag.measure(X);
+      compression(X, t_min, compressed);
       body.structure->force(X, F);  // for the elastic energy at X (the last force was at a stage)
     } catch (const Error& e) {
       why = "the diagnostics failed at t = " + std::to_string(t) + " (" + e.what() + ")";
@@ -120,7 +147,7 @@ nlohmann::json run_bim_shear(const coupling::Scene& scene, const BimShearOptions
       return false;
     }
     rows.push_back(
-        {t, r.D_xz, r.theta, r.volume_change, r.area_change, body.structure->last_energy(), wall()});
+        {t, r.D_xz, r.theta, r.volume_change, r.area_change, body.structure->last_energy(), wall(), t_min, compressed});
     max_dV = std::max(max_dV, std::abs(r.volume_change));
     write_atomic(opt.out + "/timeseries.csv", csv(rows));  // at every output: a killed run keeps its rows
     if (opt.progress)
@@ -146,7 +173,11 @@ nlohmann::json run_bim_shear(const coupling::Scene& scene, const BimShearOptions
     summary["status"] = status;
     if (!cause.empty()) summary["cause"] = cause;
     const Row& last = rows.back();
-    summary["final"] = {{"t", last.t}, {"D_xz", last.D}, {"theta_over_pi", last.theta / M_PI}};
+    summary["final"] = {{"t", last.t},
+                        {"D_xz", last.D},
+                        {"theta_over_pi", last.theta / M_PI},
+                        {"min_principal_tension_over_Gs", last.t_min},
+                        {"compressed_area_fraction", last.compressed}};
     summary["max_abs_volume_change"] = max_dV;
     summary["velocity_evaluations"] = evaluations;
     summary["wall_s"] = wall();

@@ -1,5 +1,6 @@
 #include "bim/flat_membrane.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/error.hpp"
@@ -56,6 +57,22 @@ std::vector<double> FlatMembrane::lumped_area(const Points& X) const {
     for (int k : t.v) A[k] += a / 3.0;
   }
   return A;
+}
+
+std::vector<FlatMembrane::Tension> FlatMembrane::principal_tensions(const Points& X) const {
+  std::vector<Tension> out;
+  out.reserve(tri_.size());
+  for (const Tri& t : tri_) {
+    const Eigen::Vector3d x0 = X.row(t.v[0]).transpose();
+    const Eigen::Vector3d g1 = X.row(t.v[1]).transpose() - x0, g2 = X.row(t.v[2]).transpose() - x0;
+    const Eigen::Matrix2d C = t.Ginv * metric(g1, g2);  // similar to a symmetric positive matrix
+    const double tr = C.trace(), det = C.determinant();
+    const double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+    const double l1 = 0.5 * tr + disc, l2 = det / l1;  // lambda_1^2 >= lambda_2^2
+    const double J = std::sqrt(det), c = Es_ / (3.0 * J);
+    out.push_back({c * (l1 - 1.0 / det), c * (l2 - 1.0 / det), 0.5 * g1.cross(g2).norm()});
+  }
+  return out;
 }
 
 void FlatMembrane::force(const Points& X, Points& F) {

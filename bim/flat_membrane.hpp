@@ -31,6 +31,13 @@ class FlatMembrane : public coupling::Structure {
   // mass matrix of bim/surface_density.hpp would turn them into an oscillating density).
   std::vector<double> lumped_area(const Points& X) const;
   int num_triangles() const { return static_cast<int>(tri_.size()); }
+  // Principal Cauchy tensions t1 >= t2 of each triangle at X (force per current length) and its
+  // current area: with lambda_1^2, lambda_2^2 the eigenvalues of G^-1 g,
+  //   t_i = Es / (3 lambda_1 lambda_2) (lambda_i^2 - 1 / (lambda_1 lambda_2)^2).
+  struct Tension {
+    double t1, t2, area;
+  };
+  std::vector<Tension> principal_tensions(const Points& X) const;
 
  private:
   struct Tri {

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Is the boundary-integral capsule's oscillation at small G (docs/bim.md) the neo-Hookean membrane
+# going into compression? The BIM runs of run_bim_comparison.sh at G = 0.025 (642 nodes, both
+# membranes) and the steady G = 0.1 as a control, now with the smallest principal tension and the
+# compressed area (t2 < -0.05 Gs) at every output (timeseries.csv). ~12 min on 2 cores.
+#   bash verification/shear/run_bim_tensions.sh ; /usr/bin/python3 verification/shear/bim_tensions_table.py
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+CF=${CF:-$root/build/apps/capsflow}
+OUT=${BIM_OUT:-$root/verification/results/shear/bim_tensions}
+mkdir -p "$OUT"
+run() {  # G refine dt t_end membrane
+  local dir="$OUT/g$1_r$2_dt$3_t$4_$5"
+  if [[ -f "$dir/summary.json" ]] && grep -q '"completed"' "$dir/summary.json" && [[ -z "${RERUN:-}" ]]; then
+    echo "have $dir"; return
+  fi
+  "$CF" bim "$root/apps/scenes/sphere_nh_G0.1.toml" --set shell.G="$1" --set capsule.refine="$2" \
+    --set time.t_end="$4" --set time.output_every=0.1 --dt "$3" --membrane "$5" --threads "${THREADS:-2}" \
+    --out "$dir" --no-plot --quiet
+}
+run 0.025 2 0.00125 10 flat
+run 0.025 2 0.00125 10 shell
+run 0.1 2 0.005 10 flat
