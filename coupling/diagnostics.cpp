@@ -78,10 +78,12 @@ CapsuleReport CapsuleDiagnostics::measure(const Points& x, bool quality) const {
   if (x.rows() != mesh_.num_nodes())
     throw Error("CapsuleDiagnostics: " + std::to_string(x.rows()) + " positions for a mesh of " +
                 std::to_string(mesh_.num_nodes()) + " nodes");
-  meshes::SurfaceMesh m;
+  meshes::SurfaceMesh& m = current_;  // (the topology copied once, not at every call)
+  if (m.elems.size() != mesh_.elems.size()) {
+    m.elems = mesh_.elems;
+    m.source = mesh_.source;
+  }
   m.x = x;
-  m.elems = mesh_.elems;
-  m.source = mesh_.source;
   const meshes::MassProperties p = meshes::mass_properties(m);
   CapsuleReport r;
   r.volume = p.volume;

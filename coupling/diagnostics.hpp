@@ -90,6 +90,8 @@ public:
 
 private:
   meshes::SurfaceMesh mesh_;  // reference positions and topology
+  mutable meshes::SurfaceMesh current_;  // the topology with the last measure()'s positions (so one
+                                         // object must not measure on two threads at once)
   int marker_ = 0;
   double V0_ = 0, A0_ = 0;
   Eigen::Vector3d c0_ = Eigen::Vector3d::Zero();

@@ -78,7 +78,7 @@ void IBSystem::marker_velocity(const Points& X, double dt, Points& U) {
   body_.force(X, F_);
   if (!F_.allFinite()) throw Error("elastic forces are not finite (inverted element?): the run went unstable");
   spread(stencil_, F_, f_, f_nonzero_);
-  flow_.set_force_planes(f_nonzero_[0], f_nonzero_[1]);
+  flow_.set_force_planes(f_nonzero_.k0, f_nonzero_.k1);
   flow_.solve(f_, dt, u_, true);
   interpolate(stencil_, u_, U);
 }
@@ -88,7 +88,7 @@ void IBSystem::mobility_apply(const Points& X, const Points& F, Points& U) {
   update_viscosity(X);
   stencil_.build(flow_.grid(), X, "marker", kernel_);
   spread(stencil_, F, f_, f_nonzero_);
-  flow_.set_force_planes(f_nonzero_[0], f_nonzero_[1]);
+  flow_.set_force_planes(f_nonzero_.k0, f_nonzero_.k1);
   flow_.solve(f_, 0.0, u_, false);
   interpolate(stencil_, u_, U);
 }

@@ -49,7 +49,7 @@ private:
   FlowSolver& flow_;
   Stencil stencil_;
   fluid::MacField f_, u_, G_;
-  std::array<int, 2> f_nonzero_{0, std::numeric_limits<int>::max()};  // planes of f_ that may be nonzero
+  ForceSupport f_nonzero_;  // planes and rows of f_ that may be nonzero
   Points F_;
 };
 

@@ -67,7 +67,9 @@ void Stencil::build(const fluid::Grid& g, const Points& X, const char* what, Ker
   e_.resize(3 * std::size_t(n_));
   plane_load_.assign(g.nz + 1, 0);
   int bad = -1;  // a point whose stencil leaves the grid (reported after the parallel loop)
-#pragma omp parallel for num_threads(fluid::threads()) schedule(static) if (n_ >= kParallelMinPoints)
+  int jmin = std::numeric_limits<int>::max(), jmax = std::numeric_limits<int>::min();  // unwrapped rows
+#pragma omp parallel for num_threads(fluid::threads()) schedule(static) if (n_ >= kParallelMinPoints) \
+    reduction(min : jmin) reduction(max : jmax)
   for (int I = 0; I < n_; ++I)
     for (int c = 0; c < 3; ++c) {
       // Grid coordinate of the point relative to component c's node (0,0,0) (grid.hpp layout).
@@ -82,6 +84,8 @@ void Stencil::build(const fluid::Grid& g, const Points& X, const char* what, Ker
       e.nz = kz.n;
       for (int a = 0; a < kx.n; ++a) e.ix[a] = static_cast<std::uint32_t>(wrap(kx.n0 + a, g.nx));
       for (int a = 0; a < ky.n; ++a) e.iy[a] = static_cast<std::uint32_t>(wrap(ky.n0 + a, g.ny));
+      jmin = std::min(jmin, ky.n0);
+      jmax = std::max(jmax, ky.n0 + ky.n);
       e.wx = kx.w;
       e.wy = ky.w;
       e.wz = kz.w;
@@ -102,11 +106,12 @@ void Stencil::build(const fluid::Grid& g, const Points& X, const char* what, Ker
     throw Error("immersed boundary: internal error, stencil of point " + std::to_string(bad) + " leaves the grid");
   for (const Entry& e : e_)
     for (int a = 0; a < e.nz; ++a) ++plane_load_[e.k0 + a];
+  rows_ = n_ > 0 ? std::array<int, 2>{jmin, jmax} : std::array<int, 2>{0, 0};
 }
 
 namespace {
-void spread_impl(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate, int z0,
-                 int z1) {  // eq. (49)
+void spread_impl(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate,
+                 const ForceSupport& z) {  // eq. (49)
   const profile::Scope prof(profile::kSpread);
   const fluid::Grid& g = s.grid();
   if (F.rows() != s.size()) throw Error("spread: " + std::to_string(F.rows()) + " forces for " + std::to_string(s.size()) + " points");
@@ -139,12 +144,20 @@ void spread_impl(const Stencil& s, const Points& F, fluid::MacField& f, bool acc
   }
 
   auto work = [&](int kb, int ke) {
-    if (!accumulate)  // zero the slab's planes that may be nonzero, [z0, z1) (u, v: 0..nz-1, w: 0..nz)
+    if (!accumulate)  // zero the slab's part of the planes and rows that may be nonzero (u, v: 0..nz-1, w: 0..nz)
       for (int c = 0; c < 3; ++c) {
         const std::size_t planes = f[c].size() / g.plane();
-        const std::size_t b = std::min<std::size_t>(std::max(kb, z0), planes);
-        const std::size_t e = std::max(b, std::min<std::size_t>(std::min(ke, z1), planes));
-        std::fill(f[c].begin() + b * g.plane(), f[c].begin() + e * g.plane(), 0.0);
+        const std::size_t b = std::min<std::size_t>(std::max(kb, z.k0), planes);
+        const std::size_t e = std::max(b, std::min<std::size_t>(std::min(ke, z.k1), planes));
+        if (long(z.j1) - long(z.j0) >= long(ny)) {
+          std::fill(f[c].begin() + b * g.plane(), f[c].begin() + e * g.plane(), 0.0);
+          continue;
+        }
+        for (std::size_t k = b; k < e; ++k)
+          for (int j = z.j0; j < z.j1; ++j) {
+            const std::size_t row = nx * (std::size_t(wrap(j, int(ny))) + ny * k);
+            std::fill(f[c].begin() + row, f[c].begin() + row + nx, 0.0);
+          }
       }
     for (int I = 0; I < s.size(); ++I)
       for (int c = 0; c < 3; ++c) {
@@ -179,16 +192,16 @@ void spread_impl(const Stencil& s, const Points& F, fluid::MacField& f, bool acc
 }  // namespace
 
 void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate) {
-  spread_impl(s, F, f, accumulate, 0, std::numeric_limits<int>::max());
+  spread_impl(s, F, f, accumulate, ForceSupport{});
 }
 
-void spread(const Stencil& s, const Points& F, fluid::MacField& f, std::array<int, 2>& nonzero) {
-  spread_impl(s, F, f, false, nonzero[0], nonzero[1]);  // (a field of the wrong size is made anew, zero)
+void spread(const Stencil& s, const Points& F, fluid::MacField& f, ForceSupport& nonzero) {
+  spread_impl(s, F, f, false, nonzero);  // (a field of the wrong size is made anew, zero)
   const std::vector<int>& load = s.plane_load();
   int k0 = 0, k1 = int(load.size());
   while (k0 < k1 && load[std::size_t(k0)] == 0) ++k0;
   while (k1 > k0 && load[std::size_t(k1 - 1)] == 0) --k1;
-  nonzero = {k0, k1};
+  nonzero = {k0, k1, s.rows()[0], s.rows()[1]};
 }
 
 void interpolate(const Stencil& s, const fluid::MacField& u, Points& U) {  // eq. (57)

@@ -18,6 +18,7 @@
 // the serial loop does: the result is bitwise the same for any thread count.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "fluid/field.hpp"
@@ -55,6 +56,9 @@ public:
   const Entry& entry(int point, int comp) const { return e_[3 * std::size_t(point) + comp]; }
   // Stencil rows (point x component x z-offset) per plane k = 0..nz: the work of each plane.
   const std::vector<int>& plane_load() const { return plane_load_; }
+  // The grid rows (y) the stencils touch, unwrapped: [j0, j1), row j at j mod ny (j1 - j0 >= ny:
+  // every row). Markers of one capsule give a band even across the periodic seam.
+  std::array<int, 2> rows() const { return rows_; }
 
 private:
   fluid::Grid g_;
@@ -62,16 +66,23 @@ private:
   int n_ = 0;
   std::vector<Entry> e_;
   std::vector<int> plane_load_;  // stencil rows per plane k = 0..nz (all components), for slabs
+  std::array<int, 2> rows_{0, 0};
+};
+
+// Where an overwriting spread may have left nonzero values: planes [k0, k1), rows [j0, j1)
+// (unwrapped as Stencil::rows). The default: anywhere.
+struct ForceSupport {
+  int k0 = 0, k1 = std::numeric_limits<int>::max(), j0 = 0, j1 = std::numeric_limits<int>::max();
 };
 
 // Eq. (49): f(x) = sum_I F_I D_h(x - x_I) on each component (F_I a force, not a density; f a force
 // density). accumulate = false overwrites f (resized to the grid if needed); the w wall planes are
 // left untouched (zero when f is overwritten).
 void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate = false);
-// The same (overwriting), zeroing only the planes that may hold an earlier spread's values:
-// nonzero = [k0, k1), the planes of f that may be nonzero, is read and set to the stencil's planes
-// ({0, INT_MAX}: not known). A capsule spans a few of the box's planes: this saves writing the rest.
-void spread(const Stencil& s, const Points& F, fluid::MacField& f, std::array<int, 2>& nonzero);
+// The same (overwriting), zeroing only where an earlier spread may have left values: `nonzero`
+// (the planes and rows of f that may be nonzero) is read, then set to the stencil's planes and rows.
+// A capsule spans a few of the box's planes and rows: this saves writing the rest.
+void spread(const Stencil& s, const Points& F, fluid::MacField& f, ForceSupport& nonzero);
 // Eq. (57): U_I = sum_x u(x) D_h(x - x_I) hx hy hz on each component.
 void interpolate(const Stencil& s, const fluid::MacField& u, Points& U);
 

@@ -428,32 +428,39 @@ TEST_CASE("indicator on a window of planes: the whole box's indicator there (wit
   CHECK(outside == 0.0);
 }
 
-TEST_CASE("spreading that zeroes only the planes an earlier spread wrote gives the full overwrite") {
+TEST_CASE("spreading that zeroes only the planes and rows an earlier spread wrote gives the full overwrite") {
   const Grid g(16, 12, 24, 2.0, 1.8, 3.0);
   std::mt19937 rng(3);
   const int n = 5000;  // above the parallel threshold: slabs on two threads
   const double zl = 0.5 * g.lz - kernel_half_width * g.hz;
-  // point sets in z bands: low, high (disjoint from low), middle (overlapping both), wide (containing all)
-  auto band = [&](double lo, double hi) {
+  // point sets in z bands: low, high (disjoint from low), middle (overlapping both), wide (containing
+  // all); then bands in y as well: inside the box, across the periodic seam, a band of rows elsewhere
+  auto band = [&](double lo, double hi, double ylo = 0.0, double yhi = 0.0) {
     Points X = random_points(g, n, -1, rng);
-    for (int I = 0; I < n; ++I) X(I, 2) = -zl + (lo + (hi - lo) * double(I % 97) / 97.0) * 2 * zl;
+    for (int I = 0; I < n; ++I) {
+      X(I, 2) = -zl + (lo + (hi - lo) * double(I % 97) / 97.0) * 2 * zl;
+      if (yhi > ylo) X(I, 1) = (ylo + (yhi - ylo) * double(I % 89) / 89.0) * g.ly;
+    }
     return X;
   };
-  const Points sets[4] = {band(0.0, 0.3), band(0.7, 1.0), band(0.25, 0.75), band(0.0, 1.0)};
+  const Points sets[7] = {band(0.0, 0.3), band(0.7, 1.0), band(0.25, 0.75), band(0.0, 1.0),
+                          band(0.2, 0.6, 0.3, 0.5), band(0.3, 0.8, 0.85, 1.2), band(0.1, 0.5, 0.5, 0.7)};
   const Points F = random_forces(n, rng);
   const int saved = fluid::threads();
   for (int T : {1, 2}) {
     fluid::set_threads(T);
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 7; ++j) {
         if (i == j) continue;
         CAPTURE(T);
         CAPTURE(i);
         CAPTURE(j);
         MacField f(Grid(8, 8, 8, 1.0, 1.0, 1.0)), ref;  // starts with the wrong size: resized, all zero
-        std::array<int, 2> nonzero{0, std::numeric_limits<int>::max()};
+        ForceSupport nonzero;
         spread(Stencil(g, sets[i]), F, f, nonzero);
-        CHECK(nonzero[0] < nonzero[1]);
+        CHECK(nonzero.k0 < nonzero.k1);
+        CHECK(nonzero.j0 < nonzero.j1);
+        if (i >= 4) CHECK(nonzero.j1 - nonzero.j0 < g.ny);  // a band of rows
         spread(Stencil(g, sets[j]), F, f, nonzero);
         spread(Stencil(g, sets[j]), F, ref);
         for (int c = 0; c < 3; ++c) CHECK(f[c] == ref[c]);
