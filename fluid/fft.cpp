@@ -156,68 +156,64 @@ PlaneRowsFFT::PlaneRowsFFT(const Grid& g, bool measure)
     : nx_(g.nx), ny_(g.ny), nxh_(g.nx / 2 + 1), flags_(measure ? FFTW_MEASURE : FFTW_ESTIMATE) {
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());
   fftw_setup_threads();
-  const int ps = ny_ * nxh_;
+  const int pr = nx_ * ny_, ps = ny_ * nxh_;
+  double* r = fftw_alloc_real(2 * std::size_t(pr));
   fftw_complex* c = fftw_alloc_complex(2 * std::size_t(ps));
   fftw_plan_with_nthreads(1);
+  const fftw_iodim dx{nx_, 1, 1};
   for (int i = 0; i < 2; ++i) {
     const fftw_iodim dim{ny_, nxh_, nxh_}, many[2] = {{nxh_, 1, 1}, {i + 1, ps, ps}};
     yf_[i] = fftw_plan_guru_dft(1, &dim, 2, many, c, c, FFTW_FORWARD, flags_);
     yb_[i] = fftw_plan_guru_dft(1, &dim, 2, many, c, c, FFTW_BACKWARD, flags_);
+    for (int rows = 1; rows <= kRowBlock; ++rows) {  // x-transforms of 1..kRowBlock rows
+      const fftw_iodim mf[2] = {{rows, nx_, nxh_}, {i + 1, pr, ps}}, mb[2] = {{rows, nxh_, nx_}, {i + 1, ps, pr}};
+      xf_[i][rows - 1] = fftw_plan_guru_dft_r2c(1, &dx, 2, mf, r, c, flags_);
+      xb_[i][rows - 1] = fftw_plan_guru_dft_c2r(1, &dx, 2, mb, c, r, flags_);
+    }
   }
   fftw_plan_with_nthreads(threads());
+  fftw_free(r);
   fftw_free(c);
-}
-
-void PlaneRowsFFT::clear_x() {
-  for (void** p : {&xf_[0], &xf_[1], &xb_[0], &xb_[1], &xf2_[0], &xf2_[1], &xb2_[0], &xb2_[1]}) {
-    if (*p) fftw_destroy_plan(static_cast<fftw_plan>(*p));
-    *p = nullptr;
-  }
 }
 
 PlaneRowsFFT::~PlaneRowsFFT() {
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());
-  clear_x();
-  for (void* p : {yf_[0], yf_[1], yb_[0], yb_[1]})
-    if (p) fftw_destroy_plan(static_cast<fftw_plan>(p));
+  for (int i = 0; i < 2; ++i) {
+    for (void* p : {yf_[i], yb_[i]})
+      if (p) fftw_destroy_plan(static_cast<fftw_plan>(p));
+    for (int k = 0; k < kRowBlock; ++k)
+      for (void* p : {xf_[i][k], xb_[i][k]})
+        if (p) fftw_destroy_plan(static_cast<fftw_plan>(p));
+  }
 }
 
 // A cyclic range [r0, r1) (0 <= r0 < ny, r0 < r1 <= r0 + ny): the rows r0..min(r1, ny)-1 and,
-// when it wraps, 0..r1-ny-1.
+// when it wraps, 0..r1-ny-1. No planning: the x-plans (blocks of 1..kRowBlock rows) exist.
 void PlaneRowsFFT::set_rows(int in0, int in1, int out0, int out1) {
-  if (ready() && in0 == in0_ && in1 == in1_ && out0 == out0_ && out1 == out1_) return;
   if (nx_ % 2 != 0 || in0 < 0 || in0 >= ny_ || in1 <= in0 || in1 > in0 + ny_ || out0 < 0 || out0 >= ny_ ||
       out1 <= out0 || out1 > out0 + ny_)
     throw Error("fluid::PlaneRowsFFT: bad rows (" + std::to_string(in0) + ", " + std::to_string(in1) + ", " +
                 std::to_string(out0) + ", " + std::to_string(out1) + ") for ny = " + std::to_string(ny_) +
                 " or odd nx = " + std::to_string(nx_));
-  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
-  fftw_setup_threads();
-  clear_x();
   in0_ = in0, in1_ = in1, out0_ = out0, out1_ = out1;
-  const int pr = nx_ * ny_, ps = ny_ * nxh_;
-  const int fa = std::min(in1, ny_) - in0, fb = in1 - ny_, ba = std::min(out1, ny_) - out0, bb = out1 - ny_;
-  double* r = fftw_alloc_real(2 * std::size_t(pr));
-  fftw_complex* c = fftw_alloc_complex(2 * std::size_t(ps));
-  fftw_plan_with_nthreads(1);
-  const fftw_iodim dim{nx_, 1, 1};
-  for (int i = 0; i < 2; ++i) {
-    auto fwd = [&](int rows) {
-      const fftw_iodim m[2] = {{rows, nx_, nxh_}, {i + 1, pr, ps}};
-      return fftw_plan_guru_dft_r2c(1, &dim, 2, m, r, c, flags_);
-    };
-    auto bwd = [&](int rows) {
-      const fftw_iodim m[2] = {{rows, nxh_, nx_}, {i + 1, ps, pr}};
-      return fftw_plan_guru_dft_c2r(1, &dim, 2, m, c, r, flags_);
-    };
-    xf_[i] = fwd(fa);
-    xb_[i] = bwd(ba);
-    if (fb > 0) xf2_[i] = fwd(fb);
-    if (bb > 0) xb2_[i] = bwd(bb);
+  ready_ = true;
+}
+
+// The x-transforms of the rows [r0, r1) (r1 <= ny) of m planes, in blocks of kRowBlock rows.
+void PlaneRowsFFT::x_forward(int m, int r0, int r1, const double* in, cplx* out) const {
+  for (int j = r0; j < r1; j += kRowBlock) {
+    const int rows = std::min(kRowBlock, r1 - j);
+    fftw_execute_dft_r2c(static_cast<fftw_plan>(xf_[m - 1][rows - 1]), const_cast<double*>(in) + std::size_t(j) * nx_,
+                         reinterpret_cast<fftw_complex*>(out + std::size_t(j) * nxh_));
   }
-  fftw_plan_with_nthreads(threads());
-  fftw_free(r);
-  fftw_free(c);
+}
+
+void PlaneRowsFFT::x_backward(int m, int r0, int r1, cplx* in, double* out) const {
+  for (int j = r0; j < r1; j += kRowBlock) {
+    const int rows = std::min(kRowBlock, r1 - j);
+    fftw_execute_dft_c2r(static_cast<fftw_plan>(xb_[m - 1][rows - 1]), reinterpret_cast<fftw_complex*>(in + std::size_t(j) * nxh_),
+                         out + std::size_t(j) * nx_);
+  }
 }
 
 void PlaneRowsFFT::forward(int m, const double* in, cplx* out) const {
@@ -228,10 +224,8 @@ void PlaneRowsFFT::forward(int m, const double* in, cplx* out) const {
     std::fill(o + std::size_t(wrap) * nxh_, o + std::size_t(in0_) * nxh_, cplx(0.0));
     if (in1_ < ny_) std::fill(o + std::size_t(in1_) * nxh_, o + ps, cplx(0.0));
   }
-  fftw_execute_dft_r2c(static_cast<fftw_plan>(xf_[m - 1]), const_cast<double*>(in) + std::size_t(in0_) * nx_,
-                       reinterpret_cast<fftw_complex*>(out + std::size_t(in0_) * nxh_));
-  if (xf2_[m - 1])
-    fftw_execute_dft_r2c(static_cast<fftw_plan>(xf2_[m - 1]), const_cast<double*>(in), reinterpret_cast<fftw_complex*>(out));
+  x_forward(m, in0_, std::min(in1_, ny_), in, out);
+  if (wrap > 0) x_forward(m, 0, wrap, in, out);
   auto* o = reinterpret_cast<fftw_complex*>(out);
   fftw_execute_dft(static_cast<fftw_plan>(yf_[m - 1]), o, o);
 }
@@ -239,8 +233,8 @@ void PlaneRowsFFT::forward(int m, const double* in, cplx* out) const {
 void PlaneRowsFFT::backward(int m, cplx* in, double* out) const {
   auto* c = reinterpret_cast<fftw_complex*>(in);
   fftw_execute_dft(static_cast<fftw_plan>(yb_[m - 1]), c, c);
-  fftw_execute_dft_c2r(static_cast<fftw_plan>(xb_[m - 1]), c + std::size_t(out0_) * nxh_, out + std::size_t(out0_) * nx_);
-  if (xb2_[m - 1]) fftw_execute_dft_c2r(static_cast<fftw_plan>(xb2_[m - 1]), c, out);
+  x_backward(m, out0_, std::min(out1_, ny_), in, out);
+  if (out1_ > ny_) x_backward(m, 0, out1_ - ny_, in, out);
 }
 
 void stream_copy(double* dst, const double* src, std::size_t n) {

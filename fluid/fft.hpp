@@ -78,8 +78,9 @@ public:
 // [out0, out1) (the others not written); the y-transforms are full. For a field whose support and
 // whose needed values span a fraction of the rows, most of the x-work goes. The ranges are cyclic
 // (0 <= r0 < ny, r0 < r1 <= r0 + ny; rows r1 - ny.. wrap to 0..): a capsule across the periodic
-// seam. Plans for the row counts are made by set_rows (not while transforms run); nx must be even
-// (16-byte aligned rows).
+// seam. All plans are made by the constructor (the x-transforms go in blocks of up to four rows,
+// so set_rows plans nothing and any band uses the same plans); nx must be even (16-byte aligned
+// rows).
 class PlaneRowsFFT {
 public:
   explicit PlaneRowsFFT(const Grid& g, bool measure = true);
@@ -87,21 +88,22 @@ public:
   PlaneRowsFFT(const PlaneRowsFFT&) = delete;
   PlaneRowsFFT& operator=(const PlaneRowsFFT&) = delete;
   void set_rows(int in0, int in1, int out0, int out1);
-  bool ready() const { return xf_[0] != nullptr; }
+  bool ready() const { return ready_; }
   void forward(int m, const double* in, cplx* out) const;  // m = 1 or 2 planes
   void backward(int m, cplx* in, double* out) const;       // in destroyed; times nx*ny
 
 private:
-  void clear_x();
+  static constexpr int kRowBlock = 4;  // x-transforms in blocks of up to 4 rows: plans for 1..4 only
+  void x_forward(int m, int r0, int r1, const double* in, cplx* out) const;
+  void x_backward(int m, int r0, int r1, cplx* in, double* out) const;
   int nx_, ny_, nxh_;
   unsigned flags_;
   int in0_ = 0, in1_ = 0, out0_ = 0, out1_ = 0;
+  bool ready_ = false;
   void* yf_[2] = {nullptr, nullptr};  // y-transforms (in place), forward and backward
   void* yb_[2] = {nullptr, nullptr};
-  void* xf_[2] = {nullptr, nullptr};  // x-transforms of the rows
-  void* xb_[2] = {nullptr, nullptr};
-  void* xf2_[2] = {nullptr, nullptr};  // the wrapped parts (rows from 0), if any
-  void* xb2_[2] = {nullptr, nullptr};
+  void* xf_[2][kRowBlock] = {};  // x-transforms of 1..kRowBlock rows of 1 or 2 planes
+  void* xb_[2][kRowBlock] = {};
 };
 
 // Off: the backward transforms with a scratch write straight to their output as before (for
