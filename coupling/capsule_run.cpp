@@ -29,6 +29,7 @@
 #include "coupling/unsteady_flow.hpp"
 #include "coupling/spreading.hpp"
 #include "coupling/volume_correction.hpp"
+#include "fluid/fft.hpp"
 #include "shell/tensions.hpp"
 #include "meshes/checks.hpp"
 #include "meshes/gmsh_io.hpp"
@@ -166,6 +167,18 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
     st = read_checkpoint(ckpt_path);
     then = verify_resume(scene, st, fingerprint, opt.force, ckpt_path);
   }
+  // flow.fft_planning = "measure": FFTW_MEASURE plans, whose choice depends on timings; a resumed run
+  // takes the original's from its wisdom file, so that it makes the same plans (same numbers).
+  const bool measure_fft = scene.fft_planning == "measure";
+  const fs::path wisdom_path = dir / "fftw_wisdom.txt";
+  if (measure_fft && opt.resume && fs::exists(wisdom_path)) {
+    std::ifstream in(wisdom_path);
+    std::stringstream w;
+    w << in.rdbuf();
+    if (!fluid::import_fftw_wisdom(w.str()))
+      std::cerr << "capsflow: " << wisdom_path.string()
+                << " is not FFTW wisdom: new plans are measured (the resumed run may differ by round-off)\n";
+  }
   CapsuleBody capsule = make_capsule_body(scene, scene_mesh, scene_shell_options(scene));  // shell.element
   Structure& body = *capsule.structure;
   const meshes::SurfaceMesh& mesh = capsule.surface;  // the 6-node mesh, or the sampled limit surface
@@ -181,7 +194,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   if (scene.scheme == "paper") flow_ptr = make_paper_flow(grid, scene.Re, 1.0);
   else if (scene.Re > 0) flow_ptr = make_unsteady_flow(grid, scene.Re, 1.0);
   else {
-    auto steady = std::make_unique<SteadyStokesFlow>(grid, 1.0, 1.0);
+    auto steady = std::make_unique<SteadyStokesFlow>(grid, 1.0, 1.0, measure_fft);
     steady->use_window(scene.window);
     steady->use_warm_start(scene.viscous_warm);
     flow_ptr = std::move(steady);
@@ -330,6 +343,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   auto checkpoint = [&] {
     gather();
     st.rows = rows;
+    if (measure_fft) write_atomic(wisdom_path.string(), fluid::fftw_wisdom());  // (before the checkpoint it serves)
     write_checkpoint(ckpt_path, st);
     st.rows.clear();
     last_checkpoint_t = st.t;

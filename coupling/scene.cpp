@@ -68,7 +68,8 @@ const std::map<std::string, std::map<std::string, Setter>>& keys() {
       {"flow",
        {{"lambda", field(&Scene::lambda)}, {"Re", field(&Scene::Re)}, {"scheme", field(&Scene::scheme)}, {"n", field(&Scene::n)}, {"box", field(&Scene::box)},
         {"viscous_tol", field(&Scene::viscous_tol)}, {"kernel", field(&Scene::kernel)}, {"indicator_cutoff", field(&Scene::indicator_cutoff)},
-        {"window", field(&Scene::window)}, {"viscous_warm", field(&Scene::viscous_warm)}}},
+        {"window", field(&Scene::window)}, {"viscous_warm", field(&Scene::viscous_warm)},
+        {"fft_planning", field(&Scene::fft_planning)}}},
       {"time",
        {{"integrator", field(&Scene::integrator)},
         {"dt", field(&Scene::dt)},
@@ -232,6 +233,8 @@ void validate(const Scene& s) {
   range("flow.box", s.box, 2.5, 1e3, true);  // the capsule (radius 1) must clear the walls
   range("flow.viscous_tol", s.viscous_tol, 0, 1, false, true);  // 0: automatic
   if (s.kernel != "roma3" && s.kernel != "divfree") bad("flow.kernel", "expected roma3 or divfree, got '" + s.kernel + "'");
+  if (s.fft_planning != "estimate" && s.fft_planning != "measure")
+    bad("flow.fft_planning", "expected estimate or measure, got '" + s.fft_planning + "'");
   range("flow.indicator_cutoff", s.indicator_cutoff, 0, 0.1, false, true);
   if (s.integrator != "euler" && s.integrator != "rk2" && s.integrator != "jfnk" && s.integrator != "preconditioned" &&
       s.integrator != "jfnk_local" && s.integrator != "rosenbrock" && s.integrator != "rosenbrock_exact" &&
@@ -298,6 +301,7 @@ std::string scene_to_toml(const Scene& s) {
     << "\n\n[flow]\nlambda = " << num(s.lambda) << "\nRe = " << num(s.Re) << "\nscheme = \"" << s.scheme << "\"\nn = " << s.n << "\nbox = " << num(s.box)
     << "\nkernel = \"" << s.kernel << "\"\nviscous_tol = " << num(s.viscous_tol) << "\nindicator_cutoff = " << num(s.indicator_cutoff)
     << "\nwindow = " << (s.window ? "true" : "false") << "\nviscous_warm = " << (s.viscous_warm ? "true" : "false")
+    << "\nfft_planning = \"" << s.fft_planning << "\""
     << "\n\n[time]\nintegrator = \"" << s.integrator << "\"\ndt = " << num(s.dt) << "\nt_end = " << num(s.t_end)
     << "\noutput_every = " << num(s.output_every) << "\nvtk_every = " << num(s.vtk_every) << "\ncheckpoint_every = " << s.checkpoint_every
     << "\nnewton_tol = " << num(s.newton_tol) << "\nkrylov_rtol = " << num(s.krylov_rtol) << "\nrefresh_every = " << s.refresh_every

@@ -43,6 +43,8 @@ struct Scene {
   std::string kernel = "divfree";   // transfer kernel: divfree (composite B-splines, no volume leak) | roma3 (the paper's (51))
   double indicator_cutoff = 2e-3;
   bool window = true;               // steady Stokes: solve on the planes the capsule reaches (docs/fluid.md)
+  std::string fft_planning = "estimate";  // steady Stokes FFT plans: estimate (the same in every process) or
+                                          // measure (faster; kept as wisdom in the run directory for --resume)
   bool viscous_warm = true;         // lambda != 1: warm-start each solve from the previous one   // Psi within this of 0 or 1 is set to 0 or 1 (the noise of the Poisson indicator)
   // [time]
   std::string integrator = "jfnk";  // euler | rk2 | jfnk | preconditioned | jfnk_local | rosenbrock (| rosenbrock_exact | jfnk_exact: diagnostics); docs/capsules.md

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <string>
@@ -235,6 +236,19 @@ void PlaneRowsFFT::backward(int m, cplx* in, double* out) const {
   fftw_execute_dft(static_cast<fftw_plan>(yb_[m - 1]), c, c);
   x_backward(m, out0_, std::min(out1_, ny_), in, out);
   if (out1_ > ny_) x_backward(m, 0, out1_ - ny_, in, out);
+}
+
+std::string fftw_wisdom() {
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  char* w = fftw_export_wisdom_to_string();
+  std::string out = w ? w : "";
+  std::free(w);
+  return out;
+}
+
+bool import_fftw_wisdom(const std::string& wisdom) {
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  return fftw_import_wisdom_from_string(wisdom.c_str()) != 0;
 }
 
 void stream_copy(double* dst, const double* src, std::size_t n) {

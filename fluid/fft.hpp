@@ -9,6 +9,7 @@
 // on the thread count.
 #include <complex>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "fluid/field.hpp"
@@ -116,6 +117,12 @@ void stream_copy(double* dst, const double* src, std::size_t n);
 
 // True if every value in [b, e) is zero (NaN counts as non-zero).
 bool all_zero(const double* b, const double* e);
+
+// FFTW's wisdom: the plans measured so far in this process (FFTW_MEASURE), as text; and adding a
+// saved one (false if FFTW rejects it). A problem in the wisdom is planned from it without timing,
+// so with the same wisdom every process makes the same plans and gets the same numbers.
+std::string fftw_wisdom();
+bool import_fftw_wisdom(const std::string& wisdom);
 
 // Wave number squared of the 3-point second difference: 4 sin^2(pi m / n) / h^2.
 double k2(int m, int n, double h);

@@ -91,6 +91,22 @@ TEST_CASE("a resumed run continues bit for bit") {
   CHECK(lines == 1 + 4);  // header + t = 0, 0.1, 0.2, 0.3
 }
 
+TEST_CASE("measured FFT plans: a resumed run continues bit for bit from the run's wisdom, close to the estimated plans") {
+  Scene s = tiny("rk2", 0.3);
+  s.fft_planning = "measure";
+  const std::string a = tmpdir("measure_full"), b = tmpdir("measure_split"), c = tmpdir("estimate_full");
+  run_capsule(s, quiet(a));
+  CHECK(fs::file_size(a + "/fftw_wisdom.txt") > 0);  // written with the checkpoint
+  const Points xb = run_split(s, b, 0.14);
+  const Points xa = checkpoint_positions(a + "/checkpoint.bin");
+  CHECK((xa - xb).cwiseAbs().maxCoeff() == 0.0);
+  s.fft_planning = "estimate";
+  run_capsule(s, quiet(c));
+  CHECK(!fs::exists(c + "/fftw_wisdom.txt"));
+  const Points xc = checkpoint_positions(c + "/checkpoint.bin");
+  CHECK((xa - xc).cwiseAbs().maxCoeff() <= 1e-12 * xa.cwiseAbs().maxCoeff());  // other plans: round-off
+}
+
 TEST_CASE("bad runs stop with clear messages") {
   Scene s = tiny("preconditioned");
   s.box = 2.6;  // capsule radius 1 within the kernel's reach (1.5 h) of the walls

@@ -78,6 +78,8 @@ TEST_CASE("every number must be finite and in range; the message names the key a
   CHECK_THROWS_WITH_AS(parse_scene("[time]\noutput_every = 0.1\nvtk_every = 0.25\n", "s.toml"),
                        doctest::Contains("multiple of time.output_every"), Error);
   CHECK_THROWS_WITH_AS(parse_scene("[checks]\nsteady_window = 2\n", "s.toml"), doctest::Contains("checks.steady_window"), Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[flow]\nfft_planning = \"patient\"\n", "s.toml"), doctest::Contains("flow.fft_planning"), Error);
+  CHECK(parse_scene("[flow]\nfft_planning = \"measure\"\n", "s.toml").fft_planning == "measure");
   // a --set value is blamed on --set, not on the scene file
   Scene s = parse_scene("[shell]\nG = 0.1\n", "s.toml");
   CHECK_THROWS_WITH_AS(apply_overrides(s, {"shell.G=inf"}), doctest::Contains("--set shell.G: must be a finite number > 0, got inf"),
