@@ -52,7 +52,8 @@ void SteadyStokesFlow::set_region(double zmin, double zmax, double ymin, double 
 }
 
 // Rows j (cell centres at (j + 1/2) hy, v faces at j hy) that a kernel reaching ymin..ymax touches,
-// one spare row either side, rounded out to multiples of 4; none (all rows) beyond 3/5 of the box.
+// one spare row either side, rounded out to multiples of 4 (a function of the markers only, so a
+// resumed run takes the same band); none (all rows) beyond 3/5 of the box.
 void SteadyStokesFlow::set_rows(double ymin, double ymax) {
   const int ny = g_.ny;
   int j0 = int(std::floor(ymin / g_.hy - 0.5)) - 1, j1 = int(std::floor(ymax / g_.hy)) + 2;
@@ -94,7 +95,7 @@ void SteadyStokesFlow::solve(const fluid::MacField& f, double, fluid::MacField& 
   } else if (wk1_ > 0) {
     ++uniform_solves_;
     const bool rows = ry1_ > ry0_;
-    if (rows) win_->set_rows(ry0_, ry1_, ry0_, ry1_);  // (plans only for a new range)
+    if (rows) win_->set_rows(ry0_, ry1_, ry0_, ry1_);  // (no planning: the row plans exist)
     win_->solve_velocity(f, u, fk0_, fk1_, rows);  // the coupling needs no pressure
     if (background) {  // + the Couette flow of the walls (the exact solution for f = 0)
       const int ny = g_.ny, j0 = rows ? ry0_ : 0, j1 = rows ? ry1_ : ny;

@@ -8,7 +8,7 @@
 // velocity is exact there and stale elsewhere; the window grows only when the capsule leaves it.
 // At uniform viscosity the window's x-transforms also run on the capsule's rows (y) only
 // (fluid::PlaneRowsFFT): the range rounded out to multiples of 4 rows, so that it depends on the
-// markers alone (a resumed run picks the same rows) and changes rarely.
+// markers alone (a resumed run picks the same rows).
 #include <memory>
 
 #include "coupling/interface.hpp"
