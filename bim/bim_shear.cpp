@@ -82,7 +82,7 @@ nlohmann::json run_bim_shear(const coupling::Scene& scene, const BimShearOptions
   const double Gs = (scene.law == "skalak" ? 0.5 : 1.0 / 3.0) / scene.G;
   auto compression = [&](const Points& X, double& t_min, double& fraction) {
     double a_tot = 0, a_comp = 0;
-    t_min = 0;
+    t_min = INFINITY;
     auto add = [&](double t2, double area) {
       t_min = std::min(t_min, t2 / Gs);
       a_tot += area;
@@ -95,6 +95,7 @@ nlohmann::json run_bim_shear(const coupling::Scene& scene, const BimShearOptions
     else
       t_min = NAN;
     fraction = a_tot > 0 ? a_comp / a_tot : NAN;
+    if (!(a_tot > 0)) t_min = NAN;
   };
   const SingleLayer S(body.surface, opt.quadrature);
   SurfaceDensity density(body.surface);

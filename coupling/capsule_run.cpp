@@ -169,15 +169,18 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   }
   // flow.fft_planning = "measure": FFTW_MEASURE plans, whose choice depends on timings; a resumed run
   // takes the original's from its wisdom file, so that it makes the same plans (same numbers).
+  // Each run starts from no wisdom (an estimated run's plans then depend on the sizes alone, even
+  // after a measured run in the same process).
   const bool measure_fft = scene.fft_planning == "measure";
   const fs::path wisdom_path = dir / "fftw_wisdom.txt";
-  if (measure_fft && opt.resume && fs::exists(wisdom_path)) {
-    std::ifstream in(wisdom_path);
+  fluid::forget_fftw_wisdom();
+  if (measure_fft && opt.resume) {
     std::stringstream w;
-    w << in.rdbuf();
-    if (!fluid::import_fftw_wisdom(w.str()))
+    if (fs::exists(wisdom_path)) w << std::ifstream(wisdom_path).rdbuf();
+    if (w.str().empty() || !fluid::import_fftw_wisdom(w.str()))
       std::cerr << "capsflow: " << wisdom_path.string()
-                << " is not FFTW wisdom: new plans are measured (the resumed run may differ by round-off)\n";
+                << (w.str().empty() ? " is missing" : " is not FFTW wisdom")
+                << ": the plans are measured anew (the resumed run may differ from the original by round-off)\n";
   }
   CapsuleBody capsule = make_capsule_body(scene, scene_mesh, scene_shell_options(scene));  // shell.element
   Structure& body = *capsule.structure;
@@ -196,6 +199,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   else {
     auto steady = std::make_unique<SteadyStokesFlow>(grid, 1.0, 1.0, measure_fft);
     steady->use_window(scene.window);
+    if (measure_fft) steady->make_plans();  // all of them before any checkpoint (and its wisdom)
     steady->use_warm_start(scene.viscous_warm);
     flow_ptr = std::move(steady);
   }
@@ -372,7 +376,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
       fin.D_xz = fin.volume_change = fin.area_change = NAN;
     }
     // compression of the membrane at the end: the smallest principal tension and the area below -0.05 Gs
-    double tmin = 0, acomp = 0, atot = 0;
+    double tmin = INFINITY, acomp = 0, atot = 0;
     try {
       if (!p2) tmin = NAN;  // (subdivision: capsflow tensions RUN_DIR)
       else

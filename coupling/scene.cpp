@@ -235,6 +235,9 @@ void validate(const Scene& s) {
   if (s.kernel != "roma3" && s.kernel != "divfree") bad("flow.kernel", "expected roma3 or divfree, got '" + s.kernel + "'");
   if (s.fft_planning != "estimate" && s.fft_planning != "measure")
     bad("flow.fft_planning", "expected estimate or measure, got '" + s.fft_planning + "'");
+  if (s.fft_planning == "measure" && (s.lambda != 1.0 || s.Re > 0 || s.scheme == "paper"))
+    bad("flow.fft_planning", "\"measure\" is for the steady uniform-viscosity solve only (lambda = 1, Re = 0, "
+                             "scheme = stokes)");
   range("flow.indicator_cutoff", s.indicator_cutoff, 0, 0.1, false, true);
   if (s.integrator != "euler" && s.integrator != "rk2" && s.integrator != "jfnk" && s.integrator != "preconditioned" &&
       s.integrator != "jfnk_local" && s.integrator != "rosenbrock" && s.integrator != "rosenbrock_exact" &&
@@ -333,6 +336,7 @@ std::vector<std::pair<std::string, std::string>> scene_values(const Scene& s) {
 
 KeyKind key_kind(const std::string& k) {
   const std::string sec = k.substr(0, k.find('.'));
+  if (k == "flow.fft_planning") return KeyKind::Time;  // a setting: round-off only, not the physics
   if (sec == "capsule" || sec == "shell" || sec == "flow") return KeyKind::Physics;
   if (sec == "checks" || k == "time.t_end") return KeyKind::Free;
   if (k == "time.output_every" || k == "time.vtk_every" || k == "time.checkpoint_every") return KeyKind::Output;

@@ -38,6 +38,7 @@ bool SteadyStokesFlow::set_viscosity(const fluid::Field* mu) {
 void SteadyStokesFlow::set_region(double zmin, double zmax, double ymin, double ymax) {
   if (!use_window_) return;
   set_rows(ymin, ymax);
+  if (!(std::isfinite(zmin) && std::isfinite(zmax))) return;  // a blown-up run: its checks stop it
   const double z0 = g_.z0(), hz = g_.hz;
   const int k0 = int(std::floor((zmin - z0) / hz)) - 1, k1 = int(std::ceil((zmax - z0) / hz)) + 1;
   if (wk1_ > 0 && k0 >= wk0_ && k1 <= wk1_) return;
@@ -56,15 +57,23 @@ void SteadyStokesFlow::set_region(double zmin, double zmax, double ymin, double 
 // resumed run takes the same band); none (all rows) beyond 3/5 of the box.
 void SteadyStokesFlow::set_rows(double ymin, double ymax) {
   const int ny = g_.ny;
+  if (!(std::isfinite(ymin) && std::isfinite(ymax) && ymax - ymin < g_.ly) || g_.nx % 2 != 0) {  // (NaN: a blow-up)
+    ry0_ = ry1_ = 0;
+    return;
+  }
   int j0 = int(std::floor(ymin / g_.hy - 0.5)) - 1, j1 = int(std::floor(ymax / g_.hy)) + 2;
   j0 = 4 * int(std::floor(j0 / 4.0));
   j1 = 4 * int(std::ceil(j1 / 4.0));
-  if (!(std::isfinite(ymin) && std::isfinite(ymax)) || g_.nx % 2 != 0 || 5 * (j1 - j0) > 3 * ny) {
+  if (5 * (j1 - j0) > 3 * ny) {
     ry0_ = ry1_ = 0;
     return;
   }
   ry0_ = ((j0 % ny) + ny) % ny;
   ry1_ = ry0_ + (j1 - j0);
+}
+
+void SteadyStokesFlow::make_plans() {
+  if (use_window_ && !win_) win_ = std::make_unique<fluid::StokesWindow>(g_, mu_, measure_);
 }
 
 void SteadyStokesFlow::apply_window() {

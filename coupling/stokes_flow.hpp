@@ -23,6 +23,9 @@ public:
   // measure = false (FFTW_ESTIMATE) keeps runs bitwise reproducible across processes (resume).
   SteadyStokesFlow(const fluid::Grid& g, double viscosity, double shear_rate, bool measure = false);
   void use_window(bool on) { use_window_ = on; }  // off: every solve on the whole box
+  // Makes the FFT plans of every solve this flow may run (the window's too), now rather than at
+  // its first use: with measured plans, a checkpoint's wisdom then holds all of them.
+  void make_plans();
   void use_warm_start(bool on) { use_warm_ = on; }
   const fluid::Grid& grid() const override { return g_; }
   void solve(const fluid::MacField& f, double dt, fluid::MacField& u, bool background = true) override;

@@ -246,6 +246,11 @@ std::string fftw_wisdom() {
   return out;
 }
 
+void forget_fftw_wisdom() {
+  std::lock_guard<std::mutex> lock(fftw_planner_mutex());
+  fftw_forget_wisdom();
+}
+
 bool import_fftw_wisdom(const std::string& wisdom) {
   std::lock_guard<std::mutex> lock(fftw_planner_mutex());
   return fftw_import_wisdom_from_string(wisdom.c_str()) != 0;

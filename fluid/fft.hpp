@@ -123,6 +123,7 @@ bool all_zero(const double* b, const double* e);
 // so with the same wisdom every process makes the same plans and gets the same numbers.
 std::string fftw_wisdom();
 bool import_fftw_wisdom(const std::string& wisdom);
+void forget_fftw_wisdom();  // plans made later are estimated or measured afresh
 
 // Wave number squared of the 3-point second difference: 4 sin^2(pi m / n) / h^2.
 double k2(int m, int n, double h);

@@ -124,7 +124,7 @@ void StokesVarMu::choose_window() {
     if (!win_ || win_->viscosity() != beta_ * mu_ref_) win_ = std::make_unique<StokesWindow>(g_, beta_ * mu_ref_, measure_);
     win_->set_window(k0, k1);
   }
-  // E's rows for the iterations' solves (E may have moved while the window holds): plans only if changed
+  // E's rows for the iterations' solves (E may have moved while the window holds; no planning)
   if (ey1_ > ey0_) win_->set_rows(ey0_, ey1_, ey0_ - 1, ey1_ + 1);
 }
 

@@ -51,7 +51,7 @@ public:
   void solve_velocity(const MacField& f, MacField& u, int fk0 = 0, int fk1 = 0, bool rows = false) {
     run(f, u, nullptr, fk0, fk1, rows);
   }
-  // Rows (y) for solve(..., rows = true); makes FFT plans if they changed. nx must be even.
+  // Rows (y) for solve(..., rows = true), cyclic (fluid::PlaneRowsFFT; no planning). nx must be even.
   void set_rows(int in0, int in1, int out0, int out1) { rows_.set_rows(in0, in1, out0, out1); }
   // The discrete Couette flow of the walls on the window's planes (u linear in z, v = w = p = 0).
   void couette(const Walls& walls, MacField& u, Field& p) const;

@@ -10,6 +10,7 @@
 
 #include "common/error.hpp"
 #include "coupling/capsule_run.hpp"
+#include "fluid/fft.hpp"
 
 using namespace capsflow;
 using namespace capsflow::coupling;
@@ -91,20 +92,41 @@ TEST_CASE("a resumed run continues bit for bit") {
   CHECK(lines == 1 + 4);  // header + t = 0, 0.1, 0.2, 0.3
 }
 
-TEST_CASE("measured FFT plans: a resumed run continues bit for bit from the run's wisdom, close to the estimated plans") {
+TEST_CASE("measured FFT plans: a resumed run takes its plans from the run's wisdom; close to the estimated plans") {
   Scene s = tiny("rk2", 0.3);
   s.fft_planning = "measure";
   const std::string a = tmpdir("measure_full"), b = tmpdir("measure_split"), c = tmpdir("estimate_full");
   run_capsule(s, quiet(a));
   CHECK(fs::file_size(a + "/fftw_wisdom.txt") > 0);  // written with the checkpoint
-  const Points xb = run_split(s, b, 0.14);
+  // the first half, then two resumes of copies of it: each imports the same wisdom (the run forgets
+  // the process's own first), so both continue identically
+  RunOptions o = quiet(b);
+  o.stop_at = 0.14;
+  run_capsule(s, o);
+  const std::string b2 = tmpdir("measure_split_copy");
+  fs::remove_all(b2);
+  fs::copy(b, b2, fs::copy_options::recursive);
+  o.stop_at = -1;
+  o.resume = true;
+  run_capsule(s, o);
+  RunOptions o2 = quiet(b2);
+  o2.resume = true;
+  run_capsule(s, o2);
+  const Points xb = checkpoint_positions(b + "/checkpoint.bin"), xb2 = checkpoint_positions(b2 + "/checkpoint.bin");
+  CHECK((xb - xb2).cwiseAbs().maxCoeff() == 0.0);
+  CHECK(fluid::import_fftw_wisdom(fluid::fftw_wisdom()));  // the text form round-trips
+  // against the uninterrupted run (its own measurement) and estimated plans: round-off
   const Points xa = checkpoint_positions(a + "/checkpoint.bin");
-  CHECK((xa - xb).cwiseAbs().maxCoeff() == 0.0);
+  const double scale = xa.cwiseAbs().maxCoeff();
+  CHECK((xa - xb).cwiseAbs().maxCoeff() <= 1e-12 * scale);
   s.fft_planning = "estimate";
   run_capsule(s, quiet(c));
   CHECK(!fs::exists(c + "/fftw_wisdom.txt"));
-  const Points xc = checkpoint_positions(c + "/checkpoint.bin");
-  CHECK((xa - xc).cwiseAbs().maxCoeff() <= 1e-12 * xa.cwiseAbs().maxCoeff());  // other plans: round-off
+  CHECK((xa - checkpoint_positions(c + "/checkpoint.bin")).cwiseAbs().maxCoeff() <= 1e-12 * scale);
+  // measured plans are for the steady uniform-viscosity solve only
+  s.fft_planning = "measure";
+  s.lambda = 2.0;
+  CHECK_THROWS_WITH_AS(run_capsule(s, quiet(tmpdir("measure_lambda"))), doctest::Contains("flow.fft_planning"), Error);
 }
 
 TEST_CASE("bad runs stop with clear messages") {

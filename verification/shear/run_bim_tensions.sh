@@ -2,7 +2,8 @@
 # Is the boundary-integral capsule's oscillation at small G (docs/bim.md) the neo-Hookean membrane
 # going into compression? The BIM runs of run_bim_comparison.sh at G = 0.025 (642 nodes, both
 # membranes) and the steady G = 0.1 as a control, now with the smallest principal tension and the
-# compressed area (t2 < -0.05 Gs) at every output (timeseries.csv). ~12 min on 2 cores.
+# compressed area (t2 < -0.05 Gs) at every output (timeseries.csv); G = 0.025 on 2562 nodes too.
+# ~35 min on 2 cores.
 #   bash verification/shear/run_bim_tensions.sh ; /usr/bin/python3 verification/shear/bim_tensions_table.py
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -22,3 +23,4 @@ run() {  # G refine dt t_end membrane
 run 0.025 2 0.00125 10 flat
 run 0.025 2 0.00125 10 shell
 run 0.1 2 0.005 10 flat
+run 0.025 3 0.00125 6 flat  # 2562 nodes: is the compression (and the swing) the same on a finer mesh? ~20 min
