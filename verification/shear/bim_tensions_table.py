@@ -45,10 +45,12 @@ def main():
         fn = os.path.join(d, "timeseries.csv")
         if not os.path.exists(fn):
             continue
-        m = re.match(r"g([0-9.]+)_r(\d)_dt[0-9.]+_t[0-9.]+_(\w+)", os.path.basename(d))
+        m = re.match(r"g([0-9.]+)_r(\d)_dt[0-9.]+_t[0-9.]+_([a-z]+)(?:_(\S+))?$", os.path.basename(d))
         G, refine, mem = float(m.group(1)), int(m.group(2)), m.group(3)
+        if m.group(4):  # a variant, e.g. rot0.3: the mesh turned by capsule.theta0 = 0.3
+            mem += ", " + m.group(4)
         ts = read(fn)
-        curves[(G, mem)] = ts
+        curves[(G, mem, refine)] = ts
         late = [r["D_xz"] for r in ts if r["t"] >= 4 - 1e-9]
         swing = max(late) - min(late) if late else None
         print(f"BIM G = {G:g}, {mem} membrane, {10 * 4 ** (refine + 1) + 2} nodes: D swing over t = 4..{ts[-1]['t']:g}: "
@@ -63,6 +65,20 @@ def main():
                          "D": r["D_xz"], "min_tension_over_Gs": r["min_tension_over_Gs"],
                          "compressed_area_fraction": r["compressed_area_fraction"], "D_swing_t4_end": swing})
         print()
+    # the mesh turned about the vorticity axis: how far D(t) moves from the unturned run's
+    variants = []
+    for (G, mem, refine), ts in sorted(curves.items()):
+        base = curves.get((G, mem.split(",")[0], refine))
+        if "," not in mem or base is None:
+            continue
+        d0 = {round(r["t"], 6): r["D_xz"] for r in base}
+        diff = [(r["t"], r["D_xz"] - d0[round(r["t"], 6)]) for r in ts if round(r["t"], 6) in d0]
+        early = max(abs(x) for t, x in diff if t <= 1.0 + 1e-9)
+        late = max(abs(x) for t, x in diff if t >= 2.0 - 1e-9) if any(t >= 2 for t, _ in diff) else None
+        print(f"BIM G = {G:g}, {mem} against unturned: max |dD| for t <= 1: {early:.2e}"
+              + (f", for t >= 2: {late:.2e}" if late is not None else ""))
+        variants.append({"G": G, "membrane": mem, "nodes": 10 * 4 ** (refine + 1) + 2, "max_dD_t_le_1": early,
+                         "max_dD_t_ge_2": late})
     ib = []
     for fn in sorted(glob.glob(os.path.join(RES, "conv_divfree", "g*_n*", "summary.json"))):
         s = json.load(open(fn))
@@ -77,7 +93,7 @@ def main():
     for r in sorted(ib, key=lambda r: (r["G"], r["grid"])):
         print(f"{r['G']:7.4f} {r['grid']:6d} {r['nodes']:6d} {r['t']:5.1f} {r['D']:8.4f} {r['min_tension_over_Gs']:11.4f}"
               f" {r['compressed_area_fraction']:17.3f}")
-    write_table(a.out, rows + ib, {"note": "t2: smallest principal Cauchy tension of each element (BIM flat: "
+    write_table(a.out, rows + ib, {"turned_mesh": variants, "note": "t2: smallest principal Cauchy tension of each element (BIM flat: "
                                            "each flat triangle; shell: element average); Gs = Es/3"})
     try:
         import matplotlib
@@ -88,9 +104,9 @@ def main():
         print("matplotlib not available: no plot")
         return
     fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
-    for (G, mem), ts in sorted(curves.items()):
+    for (G, mem, refine), ts in sorted(curves.items()):
         t = [r["t"] for r in ts]
-        lab = f"BIM G = {G:g}, {mem}"
+        lab = f"BIM G = {G:g}, {mem}, {10 * 4 ** (refine + 1) + 2} nodes"
         ax[0].plot(t, [r["D_xz"] / G for r in ts], label=lab)
         ax[1].plot(t, [r["min_tension_over_Gs"] for r in ts], label=lab)
         ax[2].plot(t, [r["compressed_area_fraction"] for r in ts], label=lab)

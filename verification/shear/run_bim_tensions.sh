@@ -3,7 +3,7 @@
 # going into compression? The BIM runs of run_bim_comparison.sh at G = 0.025 (642 nodes, both
 # membranes) and the steady G = 0.1 as a control, now with the smallest principal tension and the
 # compressed area (t2 < -0.05 Gs) at every output (timeseries.csv); G = 0.025 on 2562 nodes too.
-# ~35 min on 2 cores.
+# ~45 min on 2 cores.
 #   bash verification/shear/run_bim_tensions.sh ; /usr/bin/python3 verification/shear/bim_tensions_table.py
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -11,16 +11,20 @@ root=$(cd "$here/../.." && pwd)
 CF=${CF:-$root/build/apps/capsflow}
 OUT=${BIM_OUT:-$root/verification/results/shear/bim_tensions}
 mkdir -p "$OUT"
-run() {  # G refine dt t_end membrane
-  local dir="$OUT/g$1_r$2_dt$3_t$4_$5"
+run() {  # G refine dt t_end membrane [suffix --set ...]
+  local dir="$OUT/g$1_r$2_dt$3_t$4_$5${6:+_$6}"
   if [[ -f "$dir/summary.json" ]] && grep -q '"completed"' "$dir/summary.json" && [[ -z "${RERUN:-}" ]]; then
     echo "have $dir"; return
   fi
   "$CF" bim "$root/apps/scenes/sphere_nh_G0.1.toml" --set shell.G="$1" --set capsule.refine="$2" \
     --set time.t_end="$4" --set time.output_every=0.1 --dt "$3" --membrane "$5" --threads "${THREADS:-2}" \
-    --out "$dir" --no-plot --quiet
+    --out "$dir" --no-plot --quiet "${@:7}"
 }
 run 0.025 2 0.00125 10 flat
 run 0.025 2 0.00125 10 shell
 run 0.1 2 0.005 10 flat
 run 0.025 3 0.00125 6 flat  # 2562 nodes: is the compression (and the swing) the same on a finer mesh? ~20 min
+# the same sphere with its mesh turned about the vorticity axis (y): a swing that belongs to the
+# mesh pattern carried round by tank-treading shifts in time, one of the continuum problem does not
+run 0.025 2 0.00125 10 flat rot0.3 --set capsule.theta0=0.3
+run 0.025 2 0.00125 10 flat rot0.6 --set capsule.theta0=0.6
