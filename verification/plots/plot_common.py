@@ -2,6 +2,18 @@
 import os
 
 
+def pyplot():
+    """matplotlib.pyplot on the Agg backend, or None (with a message) if matplotlib is missing."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib not available: no plot")
+        return None
+    return plt
+
+
 def save_atomic(fig, out, dpi=100):
     fig.savefig(out + ".tmp.png", dpi=dpi)
     os.replace(out + ".tmp.png", out)

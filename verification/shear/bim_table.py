@@ -20,7 +20,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(HERE, "..", "plots"))
-from plot_common import write_table  # noqa: E402
+from plot_common import write_table, pyplot, save_atomic  # noqa: E402
 from transient_vs_references import REFS, interp, read_ref  # noqa: E402
 
 RES = os.path.join(ROOT, "verification", "results", "shear")
@@ -200,13 +200,8 @@ def main():
     write_table(a.out, rows, {"steady": steady_rows, "ib_error": ib_rows,
                               "note": "references read off published figures (+-0.005 in D); "
                                       "IB 64^3 unbounded: boxes 10a/15a/20a fitted with D_inf + c/L^3"})
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        from plot_common import save_atomic
-    except ImportError:
-        print("matplotlib not available: no plot")
+    plt = pyplot()
+    if plt is None:
         return
     fig, ax = plt.subplots(2, len(curves), figsize=(5.2 * len(curves), 7.6), squeeze=False)
     for i, (G, (bim, ib, refs)) in enumerate(sorted(curves.items())):

@@ -19,7 +19,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
 sys.path.insert(0, os.path.join(HERE, "..", "plots"))
-from plot_common import write_table  # noqa: E402
+from plot_common import write_table, pyplot, save_atomic  # noqa: E402
 
 RES = os.path.join(ROOT, "verification", "results", "shear")
 TIMES = [0.2, 0.5, 1.0, 2.0, 4.0, 6.0, 8.0, 10.0]
@@ -95,13 +95,8 @@ def main():
               f" {r['compressed_area_fraction']:17.3f}")
     write_table(a.out, rows + ib, {"turned_mesh": variants, "note": "t2: smallest principal Cauchy tension of each element (BIM flat: "
                                            "each flat triangle; shell: element average); Gs = Es/3"})
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        from plot_common import save_atomic
-    except ImportError:
-        print("matplotlib not available: no plot")
+    plt = pyplot()
+    if plt is None:
         return
     fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
     for (G, mem, refine), ts in sorted(curves.items()):

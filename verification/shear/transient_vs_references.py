@@ -19,7 +19,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
 sys.path.insert(0, os.path.join(HERE, "..", "plots"))
-from plot_common import read_reference, write_table  # noqa: E402
+from plot_common import read_reference, write_table, pyplot, save_atomic  # noqa: E402
 
 REFS = {  # label: file (columns G, t, D after '#' lines)
     "R&P 1998": "ramanujan_pozrikidis1998_nh_sphere_lambda1_D_t.csv",
@@ -93,13 +93,8 @@ def main():
                          **{f"n{n}": v for n, v in ov.items()}, "finest_minus_ref_mean": d1,
                          "finest_minus_coarsest": d2})
     write_table(a.out, rows, {"note": "references read off published figures, +-0.005 in D"})
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        from plot_common import save_atomic
-    except ImportError:
-        print("matplotlib not available: no plot")
+    plt = pyplot()
+    if plt is None:
         return
     fig, ax = plt.subplots(1, len(curves), figsize=(4.2 * len(curves), 3.6), squeeze=False)
     for i, (G, (refs, ours)) in enumerate(sorted(curves.items())):
