@@ -146,6 +146,8 @@ void cost_table(const Args& a, const coupling::Scene& base, nlohmann::json& out)
   const std::vector<Config> ours = {{"euler", "euler"},
                                     {"rk2", "rk2"},
                                     {"rk2, adaptive", "rk2", "fast", 0, 1, true},
+                                    {"rkc", "rkc"},
+                                    {"rkc, adaptive", "rkc", "fast", 0, 1, true},
                                     {"jfnk", "jfnk"},
                                     {"jfnk, adaptive", "jfnk", "fast", 0, 1, true},
                                     {"preconditioned", "preconditioned"}};

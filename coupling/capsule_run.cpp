@@ -216,6 +216,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   io.newton_tol = scene.newton_tol;
   io.krylov_rtol = scene.krylov_rtol;
   io.refresh_every = scene.refresh_every;
+  io.rkc_stages = scene.rkc_stages;
   Integrator integ(sys, io);
   const CapsuleDiagnostics diag(mesh);
   std::unique_ptr<VolumeCorrection> vcorr;
@@ -443,11 +444,14 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   const bool tty = isatty(fileno(stderr));
   long last_tenth = -1, steps_this_run = 0;
   const auto too_inaccurate = [&](const StepReport& r) { return scene.adaptive && r.converged && r.error > scene.tolerance; };
-  // error control: dt_new = dt * 0.9 (tol / err)^(1/2) (the estimates are O(dt^2)), within [0.2, 2] x dt
-  const auto step_factor = [&](double err) { return err > 0 ? std::clamp(0.9 * std::sqrt(scene.tolerance / err), 0.2, 2.0) : 2.0; };
+  // error control: dt_new = dt * 0.9 (tol / err)^(1/q) for an O(dt^q) estimate, within [0.2, 2] x dt
+  const auto step_factor = [&](double err, int q) {
+    const double r = scene.tolerance / err;
+    return err > 0 ? std::clamp(0.9 * (q == 2 ? std::sqrt(r) : q == 3 ? std::cbrt(r) : std::pow(r, 1.0 / q)), 0.2, 2.0) : 2.0;
+  };
   const std::string hint_unstable =
-      "try a smaller time.dt, time.adaptive = true with rk2 (finds the stable step), or time.integrator = \"jfnk\" "
-      "(implicit, the largest stable step)";
+      "try a smaller time.dt, time.adaptive = true with rk2 (finds the stable step), time.integrator = \"rkc\" "
+      "(explicit with as many stages as the stiffness needs) or \"jfnk\" (implicit, the largest stable step)";
   // back to the last sound state with the step capped at `cap` from there on (an exploding or
   // broken state grew over several steps); false if there is none to go back to
   const auto rollback = [&](double cap, double dt_failed, const std::string& why) {
@@ -524,7 +528,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
         double smaller;
         if (rep.converged) {  // adaptive: the error estimate exceeds the tolerance
           ++st.rejected;
-          smaller = dt * step_factor(rep.error);
+          smaller = dt * step_factor(rep.error, rep.error_order);
           rep.message = "error estimate " + std::to_string(rep.error) + " above time.tolerance";
         } else {
           ++st.retries;
@@ -577,7 +581,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
       if (scene.adaptive) {
         // a clipped step (the last one, or cut to an output time) does not shrink the controller's step
         if (rep.error >= 0) {
-          const double f = step_factor(rep.error);
+          const double f = step_factor(rep.error, rep.error_order);
           const double hi = st.dt_cap > 0 ? std::min(scene.dt_max, st.dt_cap) : scene.dt_max;
           if (!(clipped && f >= 1)) st.dt = std::clamp(dt * f, std::min(hi, scene.dt * scene.dt_min_factor), hi);
         }

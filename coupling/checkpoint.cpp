@@ -14,7 +14,7 @@ namespace capsflow::coupling {
 
 namespace {
 
-const char kMagic[9] = "CAPSCKP3";  // 3: identity, rows, dense-output history, checks
+const char kMagic[9] = "CAPSCKP4";  // 3: identity, rows, dense-output history, checks; 4: rkc state
 
 // One field list for writing and reading (the same order both ways, by construction).
 // clang-format off
@@ -27,6 +27,7 @@ void fields(C& c, F&& f) {
   f(c.integ.m0); f(c.integ.last_dt); f(c.integ.steps_since_refresh);
   f(c.integ.last_krylov_per_newton); f(c.integ.base_krylov_per_newton); f(c.integ.has_factor);
   f(c.integ.x_factor);
+  f(c.integ.rkc_rho); f(c.integ.rkc_age); f(c.integ.rkc_v);
   f(c.fluid_solves); f(c.newton); f(c.krylov); f(c.retries); f(c.wall);
   f(c.next_output); f(c.next_vtk); f(c.volume_corrected); f(c.rejected); f(c.dt_cap);
   f(c.hist_t); f(c.hist_x); f(c.rows); f(c.checks);

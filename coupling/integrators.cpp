@@ -10,6 +10,7 @@
 
 #include "common/error.hpp"
 #include "coupling/local_mobility.hpp"
+#include "coupling/rkc.hpp"
 
 namespace capsflow::coupling {
 
@@ -29,8 +30,9 @@ IntegratorKind parse_integrator(const std::string& s) {
   if (s == "rosenbrock_exact") return IntegratorKind::RosenbrockExact;
   if (s == "jfnk_exact") return IntegratorKind::JFNKExact;
   if (s == "rosenbrock3_exact") return IntegratorKind::Rosenbrock3Exact;
-  throw Error("integrator: expected euler, rk2, jfnk, preconditioned, jfnk_local, rosenbrock, rosenbrock_exact, jfnk_exact or "
-              "rosenbrock3_exact, got '" + s + "'");
+  if (s == "rkc") return IntegratorKind::RKC;
+  throw Error("integrator: expected euler, rk2, jfnk, preconditioned, jfnk_local, rosenbrock, rosenbrock_exact, jfnk_exact, "
+              "rosenbrock3_exact or rkc, got '" + s + "'");
 }
 
 std::string to_string(IntegratorKind k) {
@@ -43,6 +45,7 @@ std::string to_string(IntegratorKind k) {
     case IntegratorKind::RosenbrockExact: return "rosenbrock_exact";
     case IntegratorKind::JFNKExact: return "jfnk_exact";
     case IntegratorKind::Rosenbrock3Exact: return "rosenbrock3_exact";
+    case IntegratorKind::RKC: return "rkc";
     default: return "preconditioned";
   }
 }
@@ -208,6 +211,7 @@ Integrator::~Integrator() = default;
 StepReport Integrator::step(Points& x, const Points& x_prev, double dt) {
   if (!(dt > 0) || !std::isfinite(dt)) throw Error("time step must be positive, got " + std::to_string(dt));
   if (opt_.kind == IntegratorKind::Euler || opt_.kind == IntegratorKind::RK2) return explicit_step(x, dt);
+  if (opt_.kind == IntegratorKind::RKC) return rkc_step(x, dt);
   if (rosenbrock_kind()) return rosenbrock_step(x, dt);
   return implicit_step(x, x_prev, dt);
 }
@@ -229,6 +233,49 @@ StepReport Integrator::explicit_step(Points& x, double dt) {
     return rep;
   }
   x += dt * U;
+  rep.fluid_solves = sys_.fluid_solves() - s0;
+  return rep;
+}
+
+StepReport Integrator::rkc_step(Points& x, double dt) {
+  StepReport rep;
+  const long s0 = sys_.fluid_solves();
+  const auto rhs = [&](const Points& X, Points& U) { sys_.marker_velocity(X, dt, U); };
+  Points F0;  // kept from the last step if x is its end (or, after a rejection, its start) bit for bit
+  const auto same = [&](const Points& a) { return a.rows() == x.rows() && (a.array() == x.array()).all(); };
+  if (same(rkc_x_[1]))
+    F0 = rkc_u_[1];
+  else if (same(rkc_x_[0]))
+    F0 = rkc_u_[0];
+  else
+    rhs(x, F0);
+  int s = opt_.rkc_stages;
+  if (s == 0) {
+    if (rkc_rho_ == 0 || rkc_age_ >= opt_.refresh_every) {  // warm-started after the first estimate
+      int evals = 0;
+      rkc_rho_ = spectral_radius(rhs, x, F0, rkc_v_, 50, evals);
+      rkc_age_ = 0;
+    }
+    ++rkc_age_;
+    s = rkc_stages(1.2 * rkc_rho_ * dt);  // the RKC code's safety factor on the estimate
+  }
+  Points xn = x;
+  coupling::rkc_step(rkc_coefficients(s), rhs, xn, F0, dt);
+  if (!xn.allFinite()) {
+    rep.converged = false;
+    rep.message = "positions are not finite: the RKC step went unstable (reduce dt or set time.rkc_stages higher)";
+    rep.fluid_solves = sys_.fluid_solves() - s0;
+    return rep;
+  }
+  Points F1;
+  rhs(xn, F1);
+  rep.error = inf_norm((12.0 * (x - xn) + (6.0 * dt) * (F0 + F1)) / 15.0);
+  rep.error_order = 3;
+  rkc_x_[0] = x;
+  rkc_u_[0] = F0;
+  rkc_x_[1] = xn;
+  rkc_u_[1].swap(F1);
+  x.swap(xn);
   rep.fluid_solves = sys_.fluid_solves() - s0;
   return rep;
 }
@@ -280,6 +327,9 @@ Integrator::State Integrator::state() const {
   s.base_krylov_per_newton = base_krylov_per_newton_;
   s.has_factor = pc_->ready;
   s.x_factor = x_factor_;
+  s.rkc_rho = rkc_rho_;
+  s.rkc_age = rkc_age_;
+  s.rkc_v = rkc_v_;
   return s;
 }
 
@@ -291,6 +341,9 @@ void Integrator::restore(const State& s) {
   if (s.has_factor && (opt_.kind == IntegratorKind::Preconditioned || local_kind())) refactorise(s.x_factor, s.last_dt);
   steps_since_refresh_ = s.steps_since_refresh;
   last_dt_ = s.last_dt;
+  rkc_rho_ = s.rkc_rho;
+  rkc_age_ = s.rkc_age;
+  rkc_v_ = s.rkc_v;
 }
 
 StepReport Integrator::implicit_step(Points& x, const Points& x_prev, double dt) {

@@ -23,6 +23,10 @@
 //                 Angermann 2005; 4 fluid solves per step) with W = I + gamma dt M K, the exact M. (With
 //                 c B it is not usable: its amplification at large dt lambda grows without bound where
 //                 the model under-estimates M by 3x, the stiff modes' case.)
+//  RKC            the second-order Runge-Kutta-Chebyshev method (rkc.hpp): explicit, s fluid solves per
+//                 step with s from the spectral radius of the velocity's Jacobian (nonlinear power
+//                 method, refreshed every refresh_every steps): stable where rho dt <= 0.65 s^2. Its
+//                 error estimate needs U(x^{n+1}), which is the next step's first evaluation (kept).
 //  JFNK exact     a diagnostic likewise: the implicit midpoint preconditioned by P = I + (dt/2) M K with
 //                 the exact M (the fewest Krylov iterations a mobility-times-tangent preconditioner can give).
 // Each evaluation of U is one fluid solve; the reports count them.
@@ -34,8 +38,8 @@
 
 namespace capsflow::coupling {
 
-enum class IntegratorKind { Euler, RK2, JFNK, Preconditioned, JFNKLocal, Rosenbrock, RosenbrockExact, JFNKExact, Rosenbrock3Exact };
-// euler | rk2 | jfnk | preconditioned | jfnk_local | rosenbrock | rosenbrock_exact | jfnk_exact | rosenbrock3_exact
+enum class IntegratorKind { Euler, RK2, JFNK, Preconditioned, JFNKLocal, Rosenbrock, RosenbrockExact, JFNKExact, Rosenbrock3Exact, RKC };
+// euler | rk2 | jfnk | preconditioned | jfnk_local | rosenbrock | rosenbrock_exact | jfnk_exact | rosenbrock3_exact | rkc
 IntegratorKind parse_integrator(const std::string& s);
 std::string to_string(IntegratorKind k);
 
@@ -47,6 +51,7 @@ struct IntegratorOptions {
   int gmres_restart = 30;
   int max_krylov = 300;       // per Newton iteration
   int refresh_every = 20;     // preconditioner refactorisation interval in steps (and when it degrades)
+  int rkc_stages = 0;         // rkc: stages per step (0: from the spectral radius, 1.2 rho dt <= beta(s))
 };
 
 struct StepReport {
@@ -59,7 +64,9 @@ struct StepReport {
   //   rk2  |x_rk2 - x_euler|_inf (the embedded Euler step, O(dt^2))
   //   jfnk |x^{n+1} - x^(0)|_inf (predictor 2x^n - x^{n-1} against the converged step, O(dt^2))
   //   rosenbrock |x_ros2 - x_lin.impl.Euler|_inf = dt |k1 + k2|_inf / 2 (O(dt^2))
+  //   rkc  |12 (x^n - x^{n+1}) + 6 dt (U(x^n) + U(x^{n+1}))|_inf / 15 (Sommeijer et al. 1997, O(dt^3))
   double error = -1;
+  int error_order = 2;        // the estimate is O(dt^error_order)
   std::string message;
 };
 
@@ -86,6 +93,9 @@ public:
     int steps_since_refresh = 0, last_krylov_per_newton = 0, base_krylov_per_newton = 0;
     bool has_factor = false;
     Points x_factor;
+    double rkc_rho = 0;  // rkc: the spectral radius estimate, its age in steps, the power vector
+    int rkc_age = 0;
+    Points rkc_v;
   };
   State state() const;
   void restore(const State& s);
@@ -95,6 +105,7 @@ private:
   StepReport implicit_step(Points& x, const Points& x_prev, double dt);
   StepReport rosenbrock_step(Points& x, double dt);
   StepReport rosenbrock3_step(Points& x, double dt);
+  StepReport rkc_step(Points& x, double dt);
   bool rosenbrock_kind() const {
     return opt_.kind == IntegratorKind::Rosenbrock || opt_.kind == IntegratorKind::RosenbrockExact ||
            opt_.kind == IntegratorKind::Rosenbrock3Exact;
@@ -116,6 +127,10 @@ private:
   double last_dt_ = 0;
   int last_krylov_per_newton_ = 0, base_krylov_per_newton_ = 0;
   Points x_factor_;
+  double rkc_rho_ = 0;          // spectral radius estimate (rkc), its power vector and age in steps
+  Points rkc_v_;
+  Points rkc_x_[2], rkc_u_[2];  // U at the last step's start and end (a retry starts again at its start)
+  int rkc_age_ = 0;
 };
 
 }  // namespace capsflow::coupling

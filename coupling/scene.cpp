@@ -80,6 +80,7 @@ const std::map<std::string, std::map<std::string, Setter>>& keys() {
         {"newton_tol", field(&Scene::newton_tol)},
         {"krylov_rtol", field(&Scene::krylov_rtol)},
         {"refresh_every", field(&Scene::refresh_every)},
+        {"rkc_stages", field(&Scene::rkc_stages)},
         {"dt_min_factor", field(&Scene::dt_min_factor)},
         {"volume_correction", field(&Scene::volume_correction)},
         {"adaptive", field(&Scene::adaptive)},
@@ -241,12 +242,12 @@ void validate(const Scene& s) {
   range("flow.indicator_cutoff", s.indicator_cutoff, 0, 0.1, false, true);
   if (s.integrator != "euler" && s.integrator != "rk2" && s.integrator != "jfnk" && s.integrator != "preconditioned" &&
       s.integrator != "jfnk_local" && s.integrator != "rosenbrock" && s.integrator != "rosenbrock_exact" &&
-      s.integrator != "jfnk_exact" && s.integrator != "rosenbrock3_exact")
-    bad("time.integrator", "expected euler, rk2, jfnk, preconditioned, jfnk_local, rosenbrock, rosenbrock_exact, jfnk_exact or "
-                           "rosenbrock3_exact, got '" + s.integrator + "'");
+      s.integrator != "jfnk_exact" && s.integrator != "rosenbrock3_exact" && s.integrator != "rkc")
+    bad("time.integrator", "expected euler, rk2, jfnk, preconditioned, jfnk_local, rosenbrock, rosenbrock_exact, jfnk_exact, "
+                           "rosenbrock3_exact or rkc, got '" + s.integrator + "'");
   const bool needs_stokes = s.integrator == "preconditioned" || s.integrator == "jfnk_local" || s.integrator == "rosenbrock" ||
                             s.integrator == "rosenbrock_exact" || s.integrator == "jfnk_exact" ||
-                            s.integrator == "rosenbrock3_exact";
+                            s.integrator == "rosenbrock3_exact" || s.integrator == "rkc";
   positive("time.dt", s.dt);
   positive("time.t_end", s.t_end);
   if (s.t_end / s.dt > 1e9) bad("time.dt", "t_end / dt = " + check::show(s.t_end / s.dt) + " steps (more than 1e9)");
@@ -264,9 +265,10 @@ void validate(const Scene& s) {
   positive("time.newton_tol", s.newton_tol);
   range("time.krylov_rtol", s.krylov_rtol, 0, 1, true, true);
   check::int_range(where("time.refresh_every"), s.refresh_every, 1, INT_MAX);
+  if (s.rkc_stages != 0) check::int_range(where("time.rkc_stages"), s.rkc_stages, 2, 1000);
   range("time.dt_min_factor", s.dt_min_factor, 0, 1, true);
   if (s.adaptive && s.integrator == "euler")
-    bad("time.adaptive", "needs an error estimate: use rk2, jfnk, preconditioned, jfnk_local or rosenbrock (euler has none)");
+    bad("time.adaptive", "needs an error estimate: use rk2, rkc, jfnk, preconditioned, jfnk_local or rosenbrock (euler has none)");
   positive("time.tolerance", s.tolerance);
   positive("time.dt_max", s.dt_max);
   if (s.adaptive && s.dt_max < s.dt) bad("time.dt_max", "must be >= time.dt = " + check::show(s.dt) + ", got " + check::show(s.dt_max));
@@ -308,6 +310,7 @@ std::string scene_to_toml(const Scene& s) {
     << "\n\n[time]\nintegrator = \"" << s.integrator << "\"\ndt = " << num(s.dt) << "\nt_end = " << num(s.t_end)
     << "\noutput_every = " << num(s.output_every) << "\nvtk_every = " << num(s.vtk_every) << "\ncheckpoint_every = " << s.checkpoint_every
     << "\nnewton_tol = " << num(s.newton_tol) << "\nkrylov_rtol = " << num(s.krylov_rtol) << "\nrefresh_every = " << s.refresh_every
+    << "\nrkc_stages = " << s.rkc_stages
     << "\ndt_min_factor = " << num(s.dt_min_factor) << "\nvolume_correction = " << (s.volume_correction ? "true" : "false")
     << "\nadaptive = " << (s.adaptive ? "true" : "false") << "\ntolerance = " << num(s.tolerance) << "\ndt_max = " << num(s.dt_max)
     << "\n\n[checks]\nvolume_change = " << num(s.max_volume_change) << "\narea_change = " << num(s.max_area_change)

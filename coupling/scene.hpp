@@ -47,7 +47,7 @@ struct Scene {
                                           // measure (faster; kept as wisdom in the run directory for --resume)
   bool viscous_warm = true;         // lambda != 1: warm-start each solve from the previous one   // Psi within this of 0 or 1 is set to 0 or 1 (the noise of the Poisson indicator)
   // [time]
-  std::string integrator = "jfnk";  // euler | rk2 | jfnk | preconditioned | jfnk_local | rosenbrock (| rosenbrock_exact | jfnk_exact: diagnostics); docs/capsules.md
+  std::string integrator = "jfnk";  // euler | rk2 | jfnk | preconditioned | jfnk_local | rosenbrock | rkc (| rosenbrock_exact | jfnk_exact: diagnostics); docs/capsules.md
   double dt = 0.02;
   double t_end = 10.0;
   double output_every = 0.25;       // diagnostics interval (time units)
@@ -56,6 +56,7 @@ struct Scene {
   double newton_tol = 1e-7;
   double krylov_rtol = 1e-2;
   int refresh_every = 20;
+  int rkc_stages = 0;               // rkc: stages per step (0: from the spectral radius estimate)
   double dt_min_factor = 1.0 / 64;  // retries halve dt down to dt * this
   bool volume_correction = false;   // restore the enclosed volume after each step (docs/capsules.md)
   bool adaptive = false;            // adapt dt to the local error estimate (rk2, jfnk, preconditioned)

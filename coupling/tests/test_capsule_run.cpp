@@ -466,3 +466,56 @@ TEST_CASE("local-mobility integrators: jfnk_local is the implicit midpoint, rose
   const Points xb = run_split(s, b, 0.14);
   CHECK((checkpoint_positions(a + "/checkpoint.bin") - xb).cwiseAbs().maxCoeff() == 0.0);
 }
+
+TEST_CASE("rkc: second order on the capsule, fewer solves than rk2 on a stiff membrane, adaptive resume bit for bit") {
+  // against rk2 at dt / 8 (tiny scene): the error ratio of dt = 0.02 / 0.01 is that of second order
+  Scene r = tiny("rk2");
+  r.dt = 0.0025;
+  const std::string dr = tmpdir("rkc_ref");
+  run_capsule(r, quiet(dr));
+  const Points xr = checkpoint_positions(dr + "/checkpoint.bin");
+  double err[2];
+  for (int i = 0; i < 2; ++i) {
+    Scene s = tiny("rkc");
+    s.dt = 0.02 / (1 << i);
+    const std::string d = tmpdir("rkc_fixed" + std::to_string(i));
+    run_capsule(s, quiet(d));
+    err[i] = (checkpoint_positions(d + "/checkpoint.bin") - xr).cwiseAbs().maxCoeff();
+  }
+  MESSAGE("rkc: max position error " << err[0] << " (dt = 0.02), " << err[1] << " (dt = 0.01), ratio " << err[0] / err[1]);
+  CHECK(err[0] / err[1] > 3.0);  // second order: 4
+  CHECK(err[0] / err[1] < 5.5);
+  // a stiff membrane (small G): the explicit midpoint rule is held by stability, rkc is not
+  Scene stiff = tiny("rk2", 1.0);
+  stiff.G = 0.0005;
+  stiff.adaptive = true;
+  stiff.tolerance = 1e-4;
+  const nlohmann::json s2 = run_capsule(stiff, quiet(tmpdir("rkc_stiff_rk2")));
+  stiff.integrator = "rkc";
+  const std::string a = tmpdir("rkc_stiff_full"), b = tmpdir("rkc_stiff_split");
+  const nlohmann::json sc = run_capsule(stiff, quiet(a));
+  MESSAGE("stiff, adaptive, tol 1e-4: rk2 " << s2["cost"]["uniform_solves_this_process"] << " solves, rkc "
+                                             << sc["cost"]["uniform_solves_this_process"] << " (D " << s2["final"]["D_xz"]
+                                             << " / " << sc["final"]["D_xz"] << ")");
+  CHECK(long(sc["cost"]["uniform_solves_this_process"]) * 3 < 2 * long(s2["cost"]["uniform_solves_this_process"]));
+  Scene fine = stiff;  // reference: rk2 at a fixed step well inside its stability limit
+  fine.integrator = "rk2";
+  fine.adaptive = false;
+  fine.dt = 0.001;
+  const nlohmann::json sf = run_capsule(fine, quiet(tmpdir("rkc_stiff_ref")));
+  const double D = sf["final"]["D_xz"], e2 = std::fabs(double(s2["final"]["D_xz"]) - D),
+               ec = std::fabs(double(sc["final"]["D_xz"]) - D);
+  MESSAGE("|D - D_ref|: rk2 " << e2 << ", rkc " << ec << " (D_ref " << D << ")");
+  CHECK(ec < 1e-5);
+  // interrupted after 4 steps and resumed: bit for bit (the spectral radius and its vector are in
+  // the checkpoint; the kept end-of-step velocity is recomputed, to the same bits)
+  stiff.refresh_every = 3;
+  run_capsule(stiff, quiet(a));
+  RunOptions o = quiet(b);
+  o.stop_after_steps = 4;
+  CHECK_THROWS_WITH_AS(run_capsule(stiff, o), doctest::Contains("interrupted"), Error);
+  o.stop_after_steps = -1;
+  o.resume = true;
+  run_capsule(stiff, o);
+  CHECK((checkpoint_positions(b + "/checkpoint.bin") - checkpoint_positions(a + "/checkpoint.bin")).cwiseAbs().maxCoeff() == 0.0);
+}

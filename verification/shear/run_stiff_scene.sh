@@ -30,4 +30,10 @@ run jfnk_local_dt0.02 --set 'time.integrator="jfnk_local"' --set time.adaptive=f
 for dt in 0.01 0.02 0.04; do
   run rosenbrock_dt$dt --set 'time.integrator="rosenbrock"' --set time.adaptive=false --set time.dt=$dt
 done
+# the second-order Runge-Kutta-Chebyshev method (explicit, s solves per step, s from the spectral radius)
+run rkc_adaptive_1e-3 --set 'time.integrator="rkc"' --set time.adaptive=true --set time.tolerance=1e-3
+run rkc_adaptive_1e-4 --set 'time.integrator="rkc"' --set time.adaptive=true --set time.tolerance=1e-4
+for dt in 0.02 0.05; do
+  run rkc_dt$dt --set 'time.integrator="rkc"' --set time.adaptive=false --set time.dt=$dt
+done
 "$PY" verification/shear/stiff_scene_table.py "$OUT" "64^3 / 2562, G = 0.002"

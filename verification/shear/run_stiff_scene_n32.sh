@@ -33,6 +33,12 @@ done
 # the same with M (and K) frozen at t = 0 for the whole run (one assembly)
 run rosenbrock3_exact_frozen_dt0.05 --set 'time.integrator="rosenbrock3_exact"' $(fixed 0.05) --set time.refresh_every=1000
 run rosenbrock3_exact_frozen_dt0.1 --set 'time.integrator="rosenbrock3_exact"' $(fixed 0.1) --set time.refresh_every=1000
+# the second-order Runge-Kutta-Chebyshev method (explicit, s solves per step, s from the spectral radius)
+run rkc_adaptive_1e-3 --set 'time.integrator="rkc"' --set time.adaptive=true --set time.tolerance=1e-3
+run rkc_adaptive_1e-4 --set 'time.integrator="rkc"' --set time.adaptive=true --set time.tolerance=1e-4
+for dt in 0.02 0.05 0.1; do
+  run rkc_dt$dt --set 'time.integrator="rkc"' --set time.adaptive=false --set time.dt=$dt
+done
 "$PY" verification/shear/stiff_scene_table.py "$OUT" "32^3 / 642, G = 0.001"
 # the exact mobility on the stiff modes against the local model (coupling/tests/test_mobility_spectrum.cpp)
 [ -f "$OUT/mobility_spectrum.json" ] || CAPSFLOW_SPECTRUM="32 2 0.001" CAPSFLOW_SPECTRUM_OUT="$OUT" \
