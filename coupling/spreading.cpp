@@ -65,11 +65,14 @@ void Stencil::build(const fluid::Grid& g, const Points& X, const char* what, Ker
   kernel_ = kern;
   n_ = static_cast<int>(X.rows());
   e_.resize(3 * std::size_t(n_));
+  span_.resize(3 * std::size_t(n_));
   plane_load_.assign(g.nz + 1, 0);
+  int* load = plane_load_.data();
+  const int nload = g.nz + 1;
   int bad = -1;  // a point whose stencil leaves the grid (reported after the parallel loop)
   int jmin = std::numeric_limits<int>::max(), jmax = std::numeric_limits<int>::min();  // unwrapped rows
 #pragma omp parallel for num_threads(fluid::threads()) schedule(static) if (n_ >= kParallelMinPoints) \
-    reduction(min : jmin) reduction(max : jmax)
+    reduction(min : jmin) reduction(max : jmax) reduction(+ : load[:nload])
   for (int I = 0; I < n_; ++I)
     for (int c = 0; c < 3; ++c) {
       // Grid coordinate of the point relative to component c's node (0,0,0) (grid.hpp layout).
@@ -101,11 +104,11 @@ void Stencil::build(const fluid::Grid& g, const Points& X, const char* what, Ker
       if (c == 2)
         for (int a = 0; a < e.nz; ++a)
           if (e.k0 + a == 0 || e.k0 + a == g.nz) e.wz[a] = 0.0;
+      span_[3 * std::size_t(I) + c] = {e.k0, e.k0 + e.nz};
+      for (int a = 0; a < e.nz; ++a) ++load[e.k0 + a];
     }
   if (bad >= 0)
     throw Error("immersed boundary: internal error, stencil of point " + std::to_string(bad) + " leaves the grid");
-  for (const Entry& e : e_)
-    for (int a = 0; a < e.nz; ++a) ++plane_load_[e.k0 + a];
   rows_ = n_ > 0 ? std::array<int, 2>{jmin, jmax} : std::array<int, 2>{0, 0};
 }
 
@@ -161,8 +164,9 @@ void spread_impl(const Stencil& s, const Points& F, fluid::MacField& f, bool acc
       }
     for (int I = 0; I < s.size(); ++I)
       for (int c = 0; c < 3; ++c) {
+        const std::array<int, 2>& sp = s.span(I, c);  // (compact: a thread reads only its slab's entries)
+        if (sp[1] <= kb || sp[0] >= ke) continue;
         const Stencil::Entry& e = s.entry(I, c);
-        if (e.k0 + e.nz - 1 < kb || e.k0 >= ke) continue;
         fluid::Field& fc = f[c];
         const double Fc = F(I, c) * inv_h3;
         for (int a = 0; a < e.nz; ++a) {

@@ -54,6 +54,8 @@ public:
   int size() const { return n_; }
   const fluid::Grid& grid() const { return g_; }
   const Entry& entry(int point, int comp) const { return e_[3 * std::size_t(point) + comp]; }
+  // The planes [k0, k0 + nz) of entry(point, comp), stored apart from the entries.
+  const std::array<int, 2>& span(int point, int comp) const { return span_[3 * std::size_t(point) + comp]; }
   // Stencil rows (point x component x z-offset) per plane k = 0..nz: the work of each plane.
   const std::vector<int>& plane_load() const { return plane_load_; }
   // The grid rows (y) the stencils touch, unwrapped: [j0, j1), row j at j mod ny (j1 - j0 >= ny:
@@ -65,6 +67,7 @@ private:
   Kernel kernel_ = Kernel::Roma3;
   int n_ = 0;
   std::vector<Entry> e_;
+  std::vector<std::array<int, 2>> span_;
   std::vector<int> plane_load_;  // stencil rows per plane k = 0..nz (all components), for slabs
   std::array<int, 2> rows_{0, 0};
 };
