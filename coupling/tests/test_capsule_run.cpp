@@ -52,6 +52,41 @@ Points run_split(const Scene& s, const std::string& dir, double t_stop) {
   run_capsule(s, o);
   return checkpoint_positions(dir + "/checkpoint.bin");
 }
+// Runs the scene into dir, interrupted (as by Ctrl-C) after `steps` steps, then resumed to the end;
+// returns the final positions.
+Points run_interrupted(const Scene& s, const std::string& dir, int steps) {
+  RunOptions o = quiet(dir);
+  o.stop_after_steps = steps;
+  CHECK_THROWS_WITH_AS(run_capsule(s, o), doctest::Contains("interrupted"), Error);
+  o.stop_after_steps = -1;
+  o.resume = true;
+  run_capsule(s, o);
+  return checkpoint_positions(dir + "/checkpoint.bin");
+}
+// The tiny scene with `integrator` at dt = 0.02 and 0.01: the max position errors against rk2 at
+// dt = 0.0025 (a second-order update gives a ratio of 4) and the summaries of the two runs.
+struct OrderRuns {
+  double err[2];
+  nlohmann::json summary[2];
+};
+OrderRuns order_runs(const std::string& integrator) {
+  Scene r = tiny("rk2");
+  r.dt = 0.0025;
+  const std::string dr = tmpdir(integrator + "_order_ref");
+  run_capsule(r, quiet(dr));
+  const Points xr = checkpoint_positions(dr + "/checkpoint.bin");
+  OrderRuns o;
+  for (int i = 0; i < 2; ++i) {
+    Scene s = tiny(integrator);
+    s.dt = 0.02 / (1 << i);
+    const std::string d = tmpdir(integrator + "_order" + std::to_string(i));
+    o.summary[i] = run_capsule(s, quiet(d));
+    o.err[i] = (checkpoint_positions(d + "/checkpoint.bin") - xr).cwiseAbs().maxCoeff();
+  }
+  MESSAGE(integrator << ": max position error " << o.err[0] << " (dt = 0.02), " << o.err[1] << " (dt = 0.01), ratio "
+                     << o.err[0] / o.err[1]);
+  return o;
+}
 }  // namespace
 
 TEST_CASE("integrators agree: explicit to first/second order, JFNK and preconditioned to the Newton tolerance") {
@@ -188,13 +223,7 @@ TEST_CASE("viscosity contrast: warm-started variable-viscosity solves resume bit
                          << " evaluations");
   // interrupted (as by Ctrl-C) after 5 steps and resumed: bit for bit (a --stop-at split lands a
   // step exactly on the stop time, so an adaptive run takes other steps)
-  RunOptions o = quiet(b);
-  o.stop_after_steps = 5;
-  CHECK_THROWS_WITH_AS(run_capsule(s, o), doctest::Contains("interrupted"), Error);
-  o.stop_after_steps = -1;
-  o.resume = true;
-  run_capsule(s, o);
-  CHECK((checkpoint_positions(a + "/checkpoint.bin") - checkpoint_positions(b + "/checkpoint.bin")).cwiseAbs().maxCoeff() == 0.0);
+  CHECK((checkpoint_positions(a + "/checkpoint.bin") - run_interrupted(s, b, 5)).cwiseAbs().maxCoeff() == 0.0);
 }
 
 TEST_CASE("finite Reynolds number: Re = 0.01 matches Stokes; Re = 1 resumes bit for bit") {
@@ -257,13 +286,7 @@ TEST_CASE("adaptive steps: fewer steps than the fixed step of equal accuracy, re
           2 * (long(sb["steps"]) + long(sb["rejected"]) + long(sb["retries"])));
   }
   {  // interrupted (as by Ctrl-C) after 7 steps and resumed: bit for bit
-    RunOptions o = quiet(b);
-    o.stop_after_steps = 7;
-    CHECK_THROWS_WITH_AS(run_capsule(s, o), doctest::Contains("interrupted"), Error);
-    o.stop_after_steps = -1;
-    o.resume = true;
-    run_capsule(s, o);
-    CHECK((checkpoint_positions(b + "/checkpoint.bin") - xa).cwiseAbs().maxCoeff() == 0.0);
+    CHECK((run_interrupted(s, b, 7) - xa).cwiseAbs().maxCoeff() == 0.0);
   }
   // an impossible tolerance stops the run with a message naming it (and a checkpoint)
   Scene strict = s;
@@ -441,23 +464,11 @@ TEST_CASE("local-mobility integrators: jfnk_local is the implicit midpoint, rose
   const double scale = xj.cwiseAbs().maxCoeff();
   CHECK((xj - xl).cwiseAbs().maxCoeff() / scale < 1e-5);
   // ROS2 W-method: second order for any W (here the local mobility's), against rk2 at dt / 8
-  Scene r = tiny("rk2");
-  r.dt = 0.0025;
-  const std::string dr = tmpdir("local_ref");
-  run_capsule(r, quiet(dr));
-  const Points xr = checkpoint_positions(dr + "/checkpoint.bin");
-  double err[2];
-  for (int i = 0; i < 2; ++i) {
-    Scene s = tiny("rosenbrock");
-    s.dt = 0.02 / (1 << i);
-    const std::string d = tmpdir("local_ros" + std::to_string(i));
-    const nlohmann::json sum = run_capsule(s, quiet(d));
+  const OrderRuns ros = order_runs("rosenbrock");
+  for (const nlohmann::json& sum : ros.summary)
     CHECK(double(sum["cost"]["fluid_solves_per_step"]) < 2.2);  // 2 per step, + 1 for the fit of c
-    err[i] = (checkpoint_positions(d + "/checkpoint.bin") - xr).cwiseAbs().maxCoeff();
-  }
-  MESSAGE("rosenbrock: max position error " << err[0] << " (dt = 0.02), " << err[1] << " (dt = 0.01), ratio " << err[0] / err[1]);
-  CHECK(err[0] / err[1] > 3.0);  // second order: 4
-  CHECK(err[0] / err[1] < 5.5);
+  CHECK(ros.err[0] / ros.err[1] > 3.0);  // second order: 4
+  CHECK(ros.err[0] / ros.err[1] < 5.5);
   // a resumed run continues bit for bit (W rebuilt from the checkpoint's positions)
   const std::string a = tmpdir("local_resume_full"), b = tmpdir("local_resume_split");
   Scene s = tiny("rosenbrock", 0.3);
@@ -469,22 +480,9 @@ TEST_CASE("local-mobility integrators: jfnk_local is the implicit midpoint, rose
 
 TEST_CASE("rkc: second order on the capsule, fewer solves than rk2 on a stiff membrane, adaptive resume bit for bit") {
   // against rk2 at dt / 8 (tiny scene): the error ratio of dt = 0.02 / 0.01 is that of second order
-  Scene r = tiny("rk2");
-  r.dt = 0.0025;
-  const std::string dr = tmpdir("rkc_ref");
-  run_capsule(r, quiet(dr));
-  const Points xr = checkpoint_positions(dr + "/checkpoint.bin");
-  double err[2];
-  for (int i = 0; i < 2; ++i) {
-    Scene s = tiny("rkc");
-    s.dt = 0.02 / (1 << i);
-    const std::string d = tmpdir("rkc_fixed" + std::to_string(i));
-    run_capsule(s, quiet(d));
-    err[i] = (checkpoint_positions(d + "/checkpoint.bin") - xr).cwiseAbs().maxCoeff();
-  }
-  MESSAGE("rkc: max position error " << err[0] << " (dt = 0.02), " << err[1] << " (dt = 0.01), ratio " << err[0] / err[1]);
-  CHECK(err[0] / err[1] > 3.0);  // second order: 4
-  CHECK(err[0] / err[1] < 5.5);
+  const OrderRuns ord = order_runs("rkc");
+  CHECK(ord.err[0] / ord.err[1] > 3.0);  // second order: 4
+  CHECK(ord.err[0] / ord.err[1] < 5.5);
   // a stiff membrane (small G): the explicit midpoint rule is held by stability, rkc is not
   Scene stiff = tiny("rk2", 1.0);
   stiff.G = 0.0005;
@@ -511,11 +509,5 @@ TEST_CASE("rkc: second order on the capsule, fewer solves than rk2 on a stiff me
   // the checkpoint; the kept end-of-step velocity is recomputed, to the same bits)
   stiff.refresh_every = 3;
   run_capsule(stiff, quiet(a));
-  RunOptions o = quiet(b);
-  o.stop_after_steps = 4;
-  CHECK_THROWS_WITH_AS(run_capsule(stiff, o), doctest::Contains("interrupted"), Error);
-  o.stop_after_steps = -1;
-  o.resume = true;
-  run_capsule(stiff, o);
-  CHECK((checkpoint_positions(b + "/checkpoint.bin") - checkpoint_positions(a + "/checkpoint.bin")).cwiseAbs().maxCoeff() == 0.0);
+  CHECK((run_interrupted(stiff, b, 4) - checkpoint_positions(a + "/checkpoint.bin")).cwiseAbs().maxCoeff() == 0.0);
 }
