@@ -85,8 +85,8 @@ void Stencil::build(const fluid::Grid& g, const Points& X, const char* what, Ker
       e.nx = kx.n;
       e.ny = ky.n;
       e.nz = kz.n;
-      for (int a = 0; a < kx.n; ++a) e.ix[a] = static_cast<std::uint32_t>(wrap(kx.n0 + a, g.nx));
-      for (int a = 0; a < ky.n; ++a) e.iy[a] = static_cast<std::uint32_t>(wrap(ky.n0 + a, g.ny));
+      for (int a = 0, i = wrap(kx.n0, g.nx); a < kx.n; ++a, ++i) e.ix[a] = static_cast<std::uint32_t>(i == g.nx ? (i = 0) : i);
+      for (int a = 0, i = wrap(ky.n0, g.ny); a < ky.n; ++a, ++i) e.iy[a] = static_cast<std::uint32_t>(i == g.ny ? (i = 0) : i);
       jmin = std::min(jmin, ky.n0);
       jmax = std::max(jmax, ky.n0 + ky.n);
       e.wx = kx.w;
