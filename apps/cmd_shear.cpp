@@ -17,6 +17,7 @@
 
 #include "apps/command.hpp"
 #include "apps/option_checks.hpp"
+#include "apps/thread_note.hpp"
 #include "common/error.hpp"
 #include "coupling/capsule_run.hpp"
 #include "fluid/threads.hpp"
@@ -55,6 +56,7 @@ void run(const Args& a) {
   o.cut_steps = a.cut_steps;
   if (a.force && !a.resume) throw Error("--force: only with --resume");
   if (a.threads > 0) fluid::set_threads(a.threads);
+  note_spin_waiting(fluid::threads());
 #ifdef _OPENMP
   omp_set_num_threads(fluid::threads());  // the shell's and the diagnostics' loops too, not only the fluid's
 #endif
