@@ -13,6 +13,7 @@ set(COUPLING_SOURCES
   gmres.cpp
   integrators.cpp
   local_mobility.cpp
+  stokeslet_mobility.cpp
   scene.cpp
   capsule_run.cpp
   volume_correction.cpp
@@ -36,6 +37,7 @@ set(COUPLING_HEADERS
   gmres.hpp
   integrators.hpp
   local_mobility.hpp
+  stokeslet_mobility.hpp
   scene.hpp
   capsule_run.hpp
   volume_correction.hpp
@@ -60,6 +62,7 @@ set(COUPLING_UNIT_TESTS
   tests/test_run_checks.cpp
   tests/test_subdivision_structure.cpp
   tests/test_local_mobility.cpp
+  tests/test_stokeslet_mobility.cpp
 )
 capsflow_add_tests(coupling_unit LABEL unit SOURCES ${COUPLING_UNIT_TESTS} DEPS capsflow::coupling)
 

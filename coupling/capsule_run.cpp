@@ -194,10 +194,11 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   // principal tensions (6-node family; capsflow tensions covers both families from a checkpoint)
   const auto* p2 = dynamic_cast<const ShellStructure*>(&body);
   std::unique_ptr<FlowSolver> flow_ptr;
+  const double mu = 1.0;  // the exterior viscosity, the unit of viscosity
   if (scene.scheme == "paper") flow_ptr = make_paper_flow(grid, scene.Re, 1.0);
   else if (scene.Re > 0) flow_ptr = make_unsteady_flow(grid, scene.Re, 1.0);
   else {
-    auto steady = std::make_unique<SteadyStokesFlow>(grid, 1.0, 1.0, measure_fft);
+    auto steady = std::make_unique<SteadyStokesFlow>(grid, mu, 1.0, measure_fft);
     steady->use_window(scene.window);
     if (measure_fft) steady->make_plans();  // all of them before any checkpoint (and its wisdom)
     steady->use_warm_start(scene.viscous_warm);
@@ -216,6 +217,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   io.newton_tol = scene.newton_tol;
   io.krylov_rtol = scene.krylov_rtol;
   io.refresh_every = scene.refresh_every;
+  io.viscosity = mu;
   Integrator integ(sys, io);
   const CapsuleDiagnostics diag(mesh);
   std::unique_ptr<VolumeCorrection> vcorr;
@@ -443,8 +445,12 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   const bool tty = isatty(fileno(stderr));
   long last_tenth = -1, steps_this_run = 0;
   const auto too_inaccurate = [&](const StepReport& r) { return scene.adaptive && r.converged && r.error > scene.tolerance; };
-  // error control: dt_new = dt * 0.9 (tol / err)^(1/2) (the estimates are O(dt^2)), within [0.2, 2] x dt
-  const auto step_factor = [&](double err) { return err > 0 ? std::clamp(0.9 * std::sqrt(scene.tolerance / err), 0.2, 2.0) : 2.0; };
+  // error control: dt_new = dt * 0.9 (tol / err)^(1/p), within [0.2, 2] x dt, p = 2 (the estimates are O(dt^2)),
+  // p = 3 for the third-order W-methods (their embedded second-order solution gives an O(dt^3) estimate)
+  const double est_order = (io.kind == IntegratorKind::Rosenbrock3Exact || io.kind == IntegratorKind::Rosenbrock3Stokeslet) ? 3.0 : 2.0;
+  const auto step_factor = [&](double err) {
+    return err > 0 ? std::clamp(0.9 * std::pow(scene.tolerance / err, 1.0 / est_order), 0.2, 2.0) : 2.0;
+  };
   const std::string hint_unstable =
       "try a smaller time.dt, time.adaptive = true with rk2 (finds the stable step), or time.integrator = \"jfnk\" "
       "(implicit, the largest stable step)";

@@ -10,6 +10,7 @@
 
 #include "common/error.hpp"
 #include "coupling/local_mobility.hpp"
+#include "coupling/stokeslet_mobility.hpp"
 
 namespace capsflow::coupling {
 
@@ -29,8 +30,9 @@ IntegratorKind parse_integrator(const std::string& s) {
   if (s == "rosenbrock_exact") return IntegratorKind::RosenbrockExact;
   if (s == "jfnk_exact") return IntegratorKind::JFNKExact;
   if (s == "rosenbrock3_exact") return IntegratorKind::Rosenbrock3Exact;
-  throw Error("integrator: expected euler, rk2, jfnk, preconditioned, jfnk_local, rosenbrock, rosenbrock_exact, jfnk_exact or "
-              "rosenbrock3_exact, got '" + s + "'");
+  if (s == "rosenbrock3_stokeslet") return IntegratorKind::Rosenbrock3Stokeslet;
+  throw Error("integrator: expected euler, rk2, jfnk, preconditioned, jfnk_local, rosenbrock, rosenbrock_exact, jfnk_exact, "
+              "rosenbrock3_exact or rosenbrock3_stokeslet, got '" + s + "'");
 }
 
 std::string to_string(IntegratorKind k) {
@@ -43,6 +45,7 @@ std::string to_string(IntegratorKind k) {
     case IntegratorKind::RosenbrockExact: return "rosenbrock_exact";
     case IntegratorKind::JFNKExact: return "jfnk_exact";
     case IntegratorKind::Rosenbrock3Exact: return "rosenbrock3_exact";
+    case IntegratorKind::Rosenbrock3Stokeslet: return "rosenbrock3_stokeslet";
     default: return "preconditioned";
   }
 }
@@ -55,7 +58,7 @@ struct Integrator::Precond {
   Eigen::SparseMatrix<double> W;  // I + a c B K (jfnk_local, rosenbrock)
   Eigen::UmfPackLU<Eigen::SparseMatrix<double>> wlu;
   Eigen::PartialPivLU<Eigen::MatrixXd> wdense;  // the *_exact diagnostics
-  Eigen::MatrixXd MK;                           // M K (rosenbrock3_exact)
+  Eigen::MatrixXd MK;                           // M K (rosenbrock3_exact, rosenbrock3_stokeslet)
   bool dense = false;
 };
 
@@ -75,13 +78,32 @@ constexpr double kB3[4] = {2.4212380706095346e-1, -1.2232505839045147, 1.5452602
 constexpr double kBh3[4] = {3.7810903145819369e-1, -9.6042292212423178e-2, 0.5, 2.1793326075422950e-1};
 
 double Integrator::local_factor(double dt) const {
-  if (opt_.kind == IntegratorKind::Rosenbrock3Exact) return kGamma3 * dt;
+  if (third_order_kind()) return kGamma3 * dt;
   return rosenbrock_kind() ? kGamma * dt : 0.5 * dt;
 }
 
 void Integrator::build_local(const Points& X, double a) {
   const Eigen::SparseMatrix<double>* K = sys_.body().stiffness(X);
   if (!K) throw Error("the " + to_string(opt_.kind) + " integrator needs the structure's stiffness");
+  if (opt_.kind == IntegratorKind::Rosenbrock3Stokeslet) {
+    const int n = static_cast<int>(K->rows());
+    if (m0_ == 0) {  // the blob from the IB self-mobility of a marker (mean over 3 markers, 3 components)
+      const long s0 = sys_.fluid_solves();
+      m0_ = sys_.self_mobility(X, 3);
+      std::fprintf(stderr, "%s: self-mobility m0 = %.6g (%ld fluid solves), blob eps = 1/(4 pi mu m0) = %.6g\n",
+                   to_string(opt_.kind).c_str(), m0_, sys_.fluid_solves() - s0,
+                   stokeslet_blob_for_self_mobility(m0_, opt_.viscosity));
+    }
+    const double eps = stokeslet_blob_for_self_mobility(m0_, opt_.viscosity);
+    pc_->MK = stokeslet_mobility(X, eps, opt_.viscosity) * (*K);
+    Eigen::MatrixXd W = a * pc_->MK;
+    W.diagonal().array() += 1.0;
+    pc_->wdense.compute(W);
+    pc_->dense = pc_->ready = true;
+    steps_since_refresh_ = 0;
+    x_factor_ = X;
+    return;
+  }
   if (exact_kind()) {
     const int n = static_cast<int>(K->rows());
     if (n > 3 * 1000) throw Error(to_string(opt_.kind) + " is a diagnostic for meshes of at most 1000 markers (dense mobility)");
@@ -177,7 +199,7 @@ StepReport Integrator::rosenbrock3_step(Points& x, double dt) {
 }
 
 StepReport Integrator::rosenbrock_step(Points& x, double dt) {
-  if (opt_.kind == IntegratorKind::Rosenbrock3Exact) return rosenbrock3_step(x, dt);
+  if (third_order_kind()) return rosenbrock3_step(x, dt);
   StepReport rep;
   const long s0 = sys_.fluid_solves();
   rep.refactorised = refresh_local(x, dt);

@@ -23,6 +23,11 @@
 //                 Angermann 2005; 4 fluid solves per step) with W = I + gamma dt M K, the exact M. (With
 //                 c B it is not usable: its amplification at large dt lambda grows without bound where
 //                 the model under-estimates M by 3x, the stiff modes' case.)
+//  Rosenbrock3 stokeslet  the same ROS34PW2 step with W = I + gamma dt M_s K, M_s the dense free-space
+//                 regularised-Stokeslet mobility of the markers (stokeslet_mobility.hpp), its blob eps set
+//                 once so that its self-mobility 1/(4 pi mu eps) equals the measured IB self-mobility of a
+//                 marker (IBSystem::self_mobility, 9 fluid solves); M_s and K rebuilt and W factorised
+//                 dense (LU) at each refresh, with no fluid solves.
 //  JFNK exact     a diagnostic likewise: the implicit midpoint preconditioned by P = I + (dt/2) M K with
 //                 the exact M (the fewest Krylov iterations a mobility-times-tangent preconditioner can give).
 // Each evaluation of U is one fluid solve; the reports count them.
@@ -34,8 +39,10 @@
 
 namespace capsflow::coupling {
 
-enum class IntegratorKind { Euler, RK2, JFNK, Preconditioned, JFNKLocal, Rosenbrock, RosenbrockExact, JFNKExact, Rosenbrock3Exact };
-// euler | rk2 | jfnk | preconditioned | jfnk_local | rosenbrock | rosenbrock_exact | jfnk_exact | rosenbrock3_exact
+enum class IntegratorKind { Euler, RK2, JFNK, Preconditioned, JFNKLocal, Rosenbrock, RosenbrockExact, JFNKExact, Rosenbrock3Exact,
+                            Rosenbrock3Stokeslet };
+// euler | rk2 | jfnk | preconditioned | jfnk_local | rosenbrock | rosenbrock_exact | jfnk_exact | rosenbrock3_exact |
+// rosenbrock3_stokeslet
 IntegratorKind parse_integrator(const std::string& s);
 std::string to_string(IntegratorKind k);
 
@@ -47,6 +54,7 @@ struct IntegratorOptions {
   int gmres_restart = 30;
   int max_krylov = 300;       // per Newton iteration
   int refresh_every = 20;     // preconditioner refactorisation interval in steps (and when it degrades)
+  double viscosity = 1.0;     // the fluid's (exterior) viscosity mu, for the Stokeslet model
 };
 
 struct StepReport {
@@ -71,7 +79,8 @@ public:
   // report says so and x is left at x^n.
   StepReport step(Points& x, const Points& x_prev, double dt);
   const IntegratorOptions& options() const { return opt_; }
-  double self_mobility() const { return m0_; }  // m0 (preconditioned) or c (jfnk_local, rosenbrock)
+  // m0 (preconditioned, rosenbrock3_stokeslet: the measured IB self-mobility) or c (jfnk_local, rosenbrock)
+  double self_mobility() const { return m0_; }
   // The local operator W = I + a c B K at X (jfnk_local, rosenbrock; c fitted at the first call) and
   // its solve, exposed for the tests.
   void build_local(const Points& X, double a);
@@ -97,7 +106,10 @@ private:
   StepReport rosenbrock3_step(Points& x, double dt);
   bool rosenbrock_kind() const {
     return opt_.kind == IntegratorKind::Rosenbrock || opt_.kind == IntegratorKind::RosenbrockExact ||
-           opt_.kind == IntegratorKind::Rosenbrock3Exact;
+           third_order_kind();
+  }
+  bool third_order_kind() const {
+    return opt_.kind == IntegratorKind::Rosenbrock3Exact || opt_.kind == IntegratorKind::Rosenbrock3Stokeslet;
   }
   bool exact_kind() const {
     return opt_.kind == IntegratorKind::RosenbrockExact || opt_.kind == IntegratorKind::JFNKExact ||

@@ -241,12 +241,12 @@ void validate(const Scene& s) {
   range("flow.indicator_cutoff", s.indicator_cutoff, 0, 0.1, false, true);
   if (s.integrator != "euler" && s.integrator != "rk2" && s.integrator != "jfnk" && s.integrator != "preconditioned" &&
       s.integrator != "jfnk_local" && s.integrator != "rosenbrock" && s.integrator != "rosenbrock_exact" &&
-      s.integrator != "jfnk_exact" && s.integrator != "rosenbrock3_exact")
-    bad("time.integrator", "expected euler, rk2, jfnk, preconditioned, jfnk_local, rosenbrock, rosenbrock_exact, jfnk_exact or "
-                           "rosenbrock3_exact, got '" + s.integrator + "'");
+      s.integrator != "jfnk_exact" && s.integrator != "rosenbrock3_exact" && s.integrator != "rosenbrock3_stokeslet")
+    bad("time.integrator", "expected euler, rk2, jfnk, preconditioned, jfnk_local, rosenbrock, rosenbrock_exact, jfnk_exact, "
+                           "rosenbrock3_exact or rosenbrock3_stokeslet, got '" + s.integrator + "'");
   const bool needs_stokes = s.integrator == "preconditioned" || s.integrator == "jfnk_local" || s.integrator == "rosenbrock" ||
                             s.integrator == "rosenbrock_exact" || s.integrator == "jfnk_exact" ||
-                            s.integrator == "rosenbrock3_exact";
+                            s.integrator == "rosenbrock3_exact" || s.integrator == "rosenbrock3_stokeslet";
   positive("time.dt", s.dt);
   positive("time.t_end", s.t_end);
   if (s.t_end / s.dt > 1e9) bad("time.dt", "t_end / dt = " + check::show(s.t_end / s.dt) + " steps (more than 1e9)");

@@ -47,7 +47,7 @@ struct Scene {
                                           // measure (faster; kept as wisdom in the run directory for --resume)
   bool viscous_warm = true;         // lambda != 1: warm-start each solve from the previous one   // Psi within this of 0 or 1 is set to 0 or 1 (the noise of the Poisson indicator)
   // [time]
-  std::string integrator = "jfnk";  // euler | rk2 | jfnk | preconditioned | jfnk_local | rosenbrock (| rosenbrock_exact | jfnk_exact: diagnostics); docs/capsules.md
+  std::string integrator = "jfnk";  // euler | rk2 | jfnk | preconditioned | jfnk_local | rosenbrock | rosenbrock3_stokeslet (| rosenbrock_exact | jfnk_exact | rosenbrock3_exact: diagnostics); docs/capsules.md
   double dt = 0.02;
   double t_end = 10.0;
   double output_every = 0.25;       // diagnostics interval (time units)
