@@ -1,5 +1,6 @@
 #include "coupling/integrators.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -94,11 +95,19 @@ void Integrator::build_local(const Points& X, double a) {
                    to_string(opt_.kind).c_str(), m0_, sys_.fluid_solves() - s0,
                    stokeslet_blob_for_self_mobility(m0_, opt_.viscosity));
     }
+    const bool first = !pc_->dense;
+    const auto t0 = std::chrono::steady_clock::now();
     const double eps = stokeslet_blob_for_self_mobility(m0_, opt_.viscosity);
     pc_->MK = stokeslet_mobility(X, eps, opt_.viscosity) * (*K);
+    const auto t1 = std::chrono::steady_clock::now();
     Eigen::MatrixXd W = a * pc_->MK;
     W.diagonal().array() += 1.0;
     pc_->wdense.compute(W);
+    if (first) {  // the cost of one refresh (wall time), once per run
+      const auto t2 = std::chrono::steady_clock::now();
+      std::fprintf(stderr, "%s: first refresh of W (%d unknowns): M_s K %.3f s, dense LU %.3f s\n", to_string(opt_.kind).c_str(), n,
+                   std::chrono::duration<double>(t1 - t0).count(), std::chrono::duration<double>(t2 - t1).count());
+    }
     pc_->dense = pc_->ready = true;
     steps_since_refresh_ = 0;
     x_factor_ = X;

@@ -31,7 +31,8 @@ Eigen::MatrixXd stokeslet_mobility(const meshes::Points& X, double eps, double m
 }
 
 double stokeslet_blob_for_self_mobility(double m0, double mu) {
-  if (!(m0 > 0) || !std::isfinite(m0)) throw Error("stokeslet mobility: the self-mobility must be positive, got " + std::to_string(m0));
+  if (!(m0 > 0) || !std::isfinite(m0))
+    throw Error("stokeslet mobility: the self-mobility must be positive, got " + std::to_string(m0));
   return 1.0 / (4.0 * kPi * mu * m0);
 }
 

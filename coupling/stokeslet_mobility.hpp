@@ -2,11 +2,12 @@
 // A dense free-space model of the immersed-boundary mobility M = J L^-1 S among the markers, for the
 // rosenbrock3_stokeslet integrator: the regularised Stokeslet of Cortez, Fauci & Medovikov (2005),
 // blob phi_eps(r) = 15 eps^4 / (8 pi (r^2 + eps^2)^(7/2)),
-//   M_s[Ii, Jj] = S_ij(X_I - X_J),  S_ij(x) = [delta_ij (r^2 + 2 eps^2) + x_i x_j] / (8 pi mu (r^2 + eps^2)^(3/2))
-// (r = |x|). Symmetric positive definite for distinct points (its Fourier transform is the Stokes
-// projector times the blob's positive transform), divergence-free, the Stokeslet
-// (I + x x^T / r^2) / (8 pi mu r) for r >> eps, and 1/(4 pi mu eps) I on the diagonal. No walls, no
-// periodicity: it differs from the IB mobility in the box mainly on smooth (long-range) modes.
+//   M_s[Ii, Jj] = S_ij(X_I - X_J),
+//   S_ij(x) = [delta_ij (r^2 + 2 eps^2) + x_i x_j] / (8 pi mu (r^2 + eps^2)^(3/2)),   r = |x|.
+// Symmetric positive definite for distinct points (its Fourier transform is the Stokes projector
+// times the blob's positive transform), divergence-free, the Stokeslet (I + x x^T / r^2) / (8 pi mu r)
+// for r >> eps, and 1/(4 pi mu eps) I on the diagonal. No walls, no periodicity: it differs from the
+// IB mobility in the box mainly on smooth (long-range) modes.
 // Dof order 3I + c, as the structure's stiffness.
 #include <Eigen/Dense>
 

@@ -37,17 +37,20 @@ Points random_points(int n, double side, unsigned seed) {
 
 TEST_CASE("regularised Stokeslet mobility: symmetric positive definite, 1/(4 pi mu eps) on the diagonal") {
   const double mu = 1.7;
-  for (const double eps : {0.05, 0.3, 1.0}) {  // blobs smaller than, about as large as, larger than the spacing
+  for (const double eps :
+       {0.05, 0.3, 1.0}) {  // blobs smaller than, about as large as, larger than the spacing
     CAPTURE(eps);
     const Points X = random_points(40, 1.0, 11);
     const MatrixXd M = stokeslet_mobility(X, eps, mu);
     CHECK((M - M.transpose()).norm() == 0.0);
     const Eigen::SelfAdjointEigenSolver<MatrixXd> e(M);
-    MESSAGE("eps = " << eps << ": eigenvalues in [" << e.eigenvalues().minCoeff() << ", " << e.eigenvalues().maxCoeff() << "]");
+    MESSAGE("eps = " << eps << ": eigenvalues in [" << e.eigenvalues().minCoeff() << ", "
+                     << e.eigenvalues().maxCoeff() << "]");
     CHECK(e.eigenvalues().minCoeff() > 0.0);
     CHECK(Eigen::LLT<MatrixXd>(M).info() == Eigen::Success);
     for (int I = 0; I < X.rows(); I += 13)
-      CHECK((M.block<3, 3>(3 * I, 3 * I) - Matrix3d::Identity() / (4 * kPi * mu * eps)).norm() <= 1e-15 * M.norm());
+      CHECK((M.block<3, 3>(3 * I, 3 * I) - Matrix3d::Identity() / (4 * kPi * mu * eps)).norm() <=
+            1e-15 * M.norm());
   }
   // the blob matched to a self-mobility has that self-mobility
   const double m0 = 0.2003, eps = stokeslet_blob_for_self_mobility(m0, mu);
@@ -55,7 +58,9 @@ TEST_CASE("regularised Stokeslet mobility: symmetric positive definite, 1/(4 pi 
   CHECK_THROWS(stokeslet_blob_for_self_mobility(0.0, mu));
 }
 
-TEST_CASE("regularised Stokeslet: the Stokeslet (I + x x^T / r^2) / (8 pi mu r) far from the blob, error O(eps^2 / r^2)") {
+TEST_CASE(
+    "regularised Stokeslet: the Stokeslet (I + x x^T / r^2) / (8 pi mu r) far from the blob, error O(eps^2 / "
+    "r^2)") {
   const double mu = 0.8, eps = 0.25;
   const Vector3d dir = Vector3d(0.3, -0.5, 0.8).normalized();
   double prev = 0;
@@ -72,7 +77,8 @@ TEST_CASE("regularised Stokeslet: the Stokeslet (I + x x^T / r^2) / (8 pi mu r) 
   }
 }
 
-TEST_CASE("regularised Stokeslet mobility: rigid translation invariance, rotation covariance, divergence-free") {
+TEST_CASE(
+    "regularised Stokeslet mobility: rigid translation invariance, rotation covariance, divergence-free") {
   const double mu = 1.0, eps = 0.2;
   const Points X = random_points(12, 1.0, 5);
   const MatrixXd M = stokeslet_mobility(X, eps, mu);
@@ -91,14 +97,17 @@ TEST_CASE("regularised Stokeslet mobility: rigid translation invariance, rotatio
     Eigen::RowVector3d div = Eigen::RowVector3d::Zero();
     for (int i = 0; i < 3; ++i) {
       const Vector3d e = Vector3d::Unit(i) * h;
-      div += (regularized_stokeslet(x + e, eps, mu).row(i) - regularized_stokeslet(x - e, eps, mu).row(i)) / (2 * h);
+      div += (regularized_stokeslet(x + e, eps, mu).row(i) - regularized_stokeslet(x - e, eps, mu).row(i)) /
+             (2 * h);
     }
     const double scale = regularized_stokeslet(x, eps, mu).norm() / (x.norm() + eps);
     CHECK(div.norm() < 1e-7 * scale);
   }
 }
 
-TEST_CASE("rosenbrock3_stokeslet: W = I + a M_s K with the blob from the IB self-mobility, and its factorisation inverts it") {
+TEST_CASE(
+    "rosenbrock3_stokeslet: W = I + a M_s K with the blob from the IB self-mobility, and its factorisation "
+    "inverts it") {
   Scene s;
   s.refine = 1;
   s.n = 16;

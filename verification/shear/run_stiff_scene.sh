@@ -30,4 +30,12 @@ run jfnk_local_dt0.02 --set 'time.integrator="jfnk_local"' --set time.adaptive=f
 for dt in 0.01 0.02 0.04; do
   run rosenbrock_dt$dt --set 'time.integrator="rosenbrock"' --set time.adaptive=false --set time.dt=$dt
 done
+# the third-order ROS34PW2 W-method with the dense regularised-Stokeslet mobility M_s in W (rebuilt and
+# factorised dense every step: LU of 7686 unknowns; run_stiff_scene_n32.sh has the 32^3 series)
+for dt in 0.1 0.05 0.025; do
+  run rosenbrock3_stokeslet_dt$dt --set 'time.integrator="rosenbrock3_stokeslet"' --set time.adaptive=false --set time.dt=$dt \
+    --set time.refresh_every=1
+done
+run rosenbrock3_stokeslet_adaptive_1e-4 --set 'time.integrator="rosenbrock3_stokeslet"' --set time.adaptive=true \
+  --set time.tolerance=1e-4 --set time.dt=0.01 --set time.refresh_every=1
 "$PY" verification/shear/stiff_scene_table.py "$OUT" "64^3 / 2562, G = 0.002"

@@ -6,7 +6,10 @@
 #   rosenbrock_exact  the ROS2 W-method with W = I + gamma dt M K (the best a mobility model can do there)
 #   jfnk_exact        the implicit midpoint preconditioned by I + (dt/2) M K (the fewest Krylov iterations)
 #   rosenbrock3_exact the third-order ROS34PW2 W-method with W = I + gamma dt M K (4 solves per step)
-# and the exact mobility's spectrum against the local model (mobility_spectrum.{txt,csv,json,png}).
+# and the candidate they point to (no fluid solves in W):
+#   rosenbrock3_stokeslet  ROS34PW2 with W = I + gamma dt M_s K, M_s the free-space regularised-Stokeslet
+#                     mobility of the markers, its blob matched to the measured IB self-mobility (9 solves, once)
+# and the exact mobility's spectrum against the local and Stokeslet models (mobility_spectrum.{txt,csv,json,png}).
 #   nice -n 10 bash verification/shear/run_stiff_scene_n32.sh [OUT]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -33,6 +36,15 @@ done
 # the same with M (and K) frozen at t = 0 for the whole run (one assembly)
 run rosenbrock3_exact_frozen_dt0.05 --set 'time.integrator="rosenbrock3_exact"' $(fixed 0.05) --set time.refresh_every=1000
 run rosenbrock3_exact_frozen_dt0.1 --set 'time.integrator="rosenbrock3_exact"' $(fixed 0.1) --set time.refresh_every=1000
+# the regularised-Stokeslet model in W, rebuilt every step (fixed steps; adaptive from dt = 0.01, which
+# resolves the initial transient, D = 0 -> 0.0071 by t = 0.1)
+for dt in 0.02 0.05 0.0625 0.08 0.1; do
+  run rosenbrock3_stokeslet_dt$dt --set 'time.integrator="rosenbrock3_stokeslet"' $(fixed $dt) --set time.refresh_every=1
+done
+for tol in 1e-3 1e-4 1e-5; do
+  run rosenbrock3_stokeslet_adaptive_$tol --set 'time.integrator="rosenbrock3_stokeslet"' --set time.adaptive=true \
+    --set time.tolerance=$tol --set time.dt=0.01 --set time.refresh_every=1
+done
 "$PY" verification/shear/stiff_scene_table.py "$OUT" "32^3 / 642, G = 0.001"
 # the exact mobility on the stiff modes against the local model (coupling/tests/test_mobility_spectrum.cpp)
 [ -f "$OUT/mobility_spectrum.json" ] || CAPSFLOW_SPECTRUM="32 2 0.001" CAPSFLOW_SPECTRUM_OUT="$OUT" \

@@ -1,7 +1,8 @@
 """The stiff scene's table (issue 13) from a folder of runs: integrator, dt, fluid solves (all of the
 process, rejected and failed attempts included; those of the accepted steps; and all without the
 dense-mobility assembly of the *_exact diagnostics, counted from their logs), Krylov iterations,
-wall time, |D - D_ref| against the folder's `reference` run.
+wall time, |D - D_ref| at t = 1 against the folder's `reference` run, and its largest value over the
+output times t = 0.1, 0.2, ... (max_t; the runs' outputs inside a step are dense output).
     python3 verification/shear/stiff_scene_table.py OUT "64^3 / 2562, G = 0.002"
 -> OUT/stiff_scene.{txt,csv,json}"""
 import csv
@@ -14,6 +15,17 @@ out, label = sys.argv[1], sys.argv[2]
 names = [n for n in sorted(os.listdir(out)) if os.path.exists(os.path.join(out, n, "summary.json"))]
 S = {n: json.load(open(os.path.join(out, n, "summary.json"))) for n in names}
 ref = S["reference"]["final"]["D_xz"]
+
+
+def series(n):
+    """{t: D_xz} of a run's timeseries.csv (empty if it has none)"""
+    path = os.path.join(out, n, "timeseries.csv")
+    if not os.path.exists(path):
+        return {}
+    return {round(float(r["t"]), 6): float(r["D_xz"]) for r in csv.DictReader(open(path))}
+
+
+ref_series = series("reference")
 rows = []
 for n in names:
     s = S[n]
@@ -22,12 +34,15 @@ for n in names:
     log = os.path.join(out, n + ".log")
     if os.path.exists(log):
         model = sum(int(m) for m in re.findall(r"dense mobility assembled \((\d+) fluid solves\)", open(log).read()))
+    d = series(n)
+    common = [t for t in d if t > 0 and t in ref_series]
+    max_err = max((abs(d[t] - ref_series[t]) for t in common), default=None)
     rows.append(dict(config=n, integrator=s["integrator"], adaptive=s["adaptive"], steps=s["steps"], retries=s.get("retries", 0), mean_dt=s["mean_dt"],
                      fluid_solves=c["uniform_solves_this_process"], accepted_solves=c["fluid_solves"],
                      solves_without_model=c["uniform_solves_this_process"] - model,
                      krylov=round(c["krylov_per_step"] * s["steps"]), krylov_per_step=c["krylov_per_step"],
                      newton_per_step=c["newton_per_step"], wall_s=c["wall_seconds"], D=s["final"]["D_xz"],
-                     D_error=abs(s["final"]["D_xz"] - ref), max_abs_dV=s.get("max_abs_volume_change"),
+                     D_error=abs(s["final"]["D_xz"] - ref), max_t_D_error=max_err, max_abs_dV=s.get("max_abs_volume_change"),
                      status=s["status"] + "".join(f" (check {f['check']} failed)" for f in s.get("checks", {}).get("failed", []))))
 with open(os.path.join(out, "stiff_scene.csv"), "w", newline="") as f:
     w = csv.DictWriter(f, fieldnames=list(rows[0]))
@@ -36,9 +51,9 @@ with open(os.path.join(out, "stiff_scene.csv"), "w", newline="") as f:
 json.dump(rows, open(os.path.join(out, "stiff_scene.json"), "w"), indent=2)
 with open(os.path.join(out, "stiff_scene.txt"), "w") as f:
     f.write(f"stiff scene: {label}, t = 1; D_ref = {ref:.8f} (rk2, dt = 0.001)\n")
-    f.write(f"{'config':30s} {'steps':>6s} {'retry':>5s} {'mean dt':>8s} {'solves':>7s} {'accept':>7s} {'w/o M':>7s} {'krylov':>7s} {'kry/st':>7s} "
-            f"{'wall[s]':>8s} {'|D-Dref|':>9s} {'max|dV/V|':>9s} status\n")
+    f.write(f"{'config':36s} {'steps':>6s} {'retry':>5s} {'mean dt':>8s} {'solves':>7s} {'accept':>7s} {'w/o M':>7s} {'krylov':>7s} {'kry/st':>7s} "
+            f"{'wall[s]':>8s} {'|D-Dref|':>9s} {'max_t':>9s} {'max|dV/V|':>9s} status\n")
     for r in rows:
-        f.write(f"{r['config']:30s} {r['steps']:6d} {r['retries']:5d} {r['mean_dt']:8.4f} {r['fluid_solves']:7d} {r['accepted_solves']:7d} {r['solves_without_model']:7d} "
-                f"{r['krylov']:7d} {r['krylov_per_step']:7.2f} {r['wall_s']:8.1f} {r['D_error']:9.2e} {r['max_abs_dV'] or 0:9.2e} {r['status']}\n")
+        f.write(f"{r['config']:36s} {r['steps']:6d} {r['retries']:5d} {r['mean_dt']:8.4f} {r['fluid_solves']:7d} {r['accepted_solves']:7d} {r['solves_without_model']:7d} "
+                f"{r['krylov']:7d} {r['krylov_per_step']:7.2f} {r['wall_s']:8.1f} {r['D_error']:9.2e} {r['max_t_D_error'] or 0:9.2e} {r['max_abs_dV'] or 0:9.2e} {r['status']}\n")
 print(open(os.path.join(out, "stiff_scene.txt")).read())
