@@ -14,6 +14,7 @@ set(COUPLING_SOURCES
   integrators.cpp
   local_mobility.cpp
   rkc.cpp
+  stokeslet_mobility.cpp
   scene.cpp
   capsule_run.cpp
   volume_correction.cpp
@@ -38,6 +39,7 @@ set(COUPLING_HEADERS
   integrators.hpp
   local_mobility.hpp
   rkc.hpp
+  stokeslet_mobility.hpp
   scene.hpp
   capsule_run.hpp
   volume_correction.hpp
@@ -63,6 +65,7 @@ set(COUPLING_UNIT_TESTS
   tests/test_subdivision_structure.cpp
   tests/test_local_mobility.cpp
   tests/test_rkc.cpp
+  tests/test_stokeslet_mobility.cpp
 )
 capsflow_add_tests(coupling_unit LABEL unit SOURCES ${COUPLING_UNIT_TESTS} DEPS capsflow::coupling)
 

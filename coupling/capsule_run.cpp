@@ -194,10 +194,11 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   // principal tensions (6-node family; capsflow tensions covers both families from a checkpoint)
   const auto* p2 = dynamic_cast<const ShellStructure*>(&body);
   std::unique_ptr<FlowSolver> flow_ptr;
+  const double mu = 1.0;  // the exterior viscosity, the unit of viscosity
   if (scene.scheme == "paper") flow_ptr = make_paper_flow(grid, scene.Re, 1.0);
   else if (scene.Re > 0) flow_ptr = make_unsteady_flow(grid, scene.Re, 1.0);
   else {
-    auto steady = std::make_unique<SteadyStokesFlow>(grid, 1.0, 1.0, measure_fft);
+    auto steady = std::make_unique<SteadyStokesFlow>(grid, mu, 1.0, measure_fft);
     steady->use_window(scene.window);
     if (measure_fft) steady->make_plans();  // all of them before any checkpoint (and its wisdom)
     steady->use_warm_start(scene.viscous_warm);
@@ -217,6 +218,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   io.krylov_rtol = scene.krylov_rtol;
   io.refresh_every = scene.refresh_every;
   io.rkc_stages = scene.rkc_stages;
+  io.viscosity = mu;
   Integrator integ(sys, io);
   const CapsuleDiagnostics diag(mesh);
   std::unique_ptr<VolumeCorrection> vcorr;
@@ -447,7 +449,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   // error control: dt_new = dt * 0.9 (tol / err)^(1/q) for an O(dt^q) estimate, within [0.2, 2] x dt
   const auto step_factor = [&](double err, int q) {
     const double r = scene.tolerance / err;
-    return err > 0 ? std::clamp(0.9 * (q == 2 ? std::sqrt(r) : q == 3 ? std::cbrt(r) : std::pow(r, 1.0 / q)), 0.2, 2.0) : 2.0;
+    return err > 0 ? std::clamp(0.9 * (q == 2 ? std::sqrt(r) : std::pow(r, 1.0 / q)), 0.2, 2.0) : 2.0;
   };
   const std::string hint_unstable =
       "try a smaller time.dt, time.adaptive = true with rk2 (finds the stable step), time.integrator = \"rkc\" "

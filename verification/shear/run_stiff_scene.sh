@@ -33,7 +33,17 @@ done
 # the second-order Runge-Kutta-Chebyshev method (explicit, s solves per step, s from the spectral radius)
 run rkc_adaptive_1e-3 --set 'time.integrator="rkc"' --set time.adaptive=true --set time.tolerance=1e-3
 run rkc_adaptive_1e-4 --set 'time.integrator="rkc"' --set time.adaptive=true --set time.tolerance=1e-4
+run rkc_adaptive_1e-5 --set 'time.integrator="rkc"' --set time.adaptive=true --set time.tolerance=1e-5
+run rkc_adaptive_1e-6 --set 'time.integrator="rkc"' --set time.adaptive=true --set time.tolerance=1e-6
 for dt in 0.02 0.05; do
   run rkc_dt$dt --set 'time.integrator="rkc"' --set time.adaptive=false --set time.dt=$dt
 done
+# the third-order ROS34PW2 W-method with the dense regularised-Stokeslet mobility M_s in W (rebuilt and
+# factorised dense every step: LU of 7686 unknowns; run_stiff_scene_n32.sh has the 32^3 series)
+for dt in 0.1 0.05 0.025; do
+  run rosenbrock3_stokeslet_dt$dt --set 'time.integrator="rosenbrock3_stokeslet"' --set time.adaptive=false --set time.dt=$dt \
+    --set time.refresh_every=1
+done
+run rosenbrock3_stokeslet_adaptive_1e-4 --set 'time.integrator="rosenbrock3_stokeslet"' --set time.adaptive=true \
+  --set time.tolerance=1e-4 --set time.dt=0.01 --set time.refresh_every=1
 "$PY" verification/shear/stiff_scene_table.py "$OUT" "64^3 / 2562, G = 0.002"
