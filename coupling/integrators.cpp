@@ -91,6 +91,9 @@ void Integrator::build_local(const Points& X, double a) {
   if (!K) throw Error("the " + to_string(opt_.kind) + " integrator needs the structure's stiffness");
   if (opt_.kind == IntegratorKind::Rosenbrock3Stokeslet) {
     const int n = static_cast<int>(K->rows());
+    if (n > 3 * 3000)  // 2562 markers: 0.5 GB and ~30 s per step (docs/capsules.md, the stiff scene)
+      throw Error("rosenbrock3_stokeslet factorises a dense 3N x 3N matrix at every refresh: at most 3000 markers, got " +
+                  std::to_string(n / 3) + " (use rkc or rk2)");
     if (m0_ == 0) {  // the blob from the IB self-mobility of a marker (mean over 3 markers, 3 components)
       const long s0 = sys_.fluid_solves();
       m0_ = sys_.self_mobility(X, 3);
