@@ -40,6 +40,10 @@ TEST_CASE("bad scenes give errors naming file, line and key") {
   CHECK_THROWS_WITH_AS(parse_scene("[shell]\nG = -1\n", "bad.toml"), doctest::Contains("bad.toml:2: shell.G: must be a finite number > 0, got -1"), Error);
   CHECK_THROWS_WITH_AS(parse_scene("[time]\nintegrator = \"leapfrog\"\n", "bad.toml"), doctest::Contains("time.integrator"),
                        Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[time]\nintegrator = \"rkc\"\nrkc_stages = 1\n", "bad.toml"),
+                       doctest::Contains("time.rkc_stages"), Error);
+  CHECK_NOTHROW(parse_scene("[time]\nintegrator = \"rkc\"\nrkc_stages = 7\n", "ok.toml"));
+  CHECK_THROWS_WITH_AS(parse_scene("[flow]\nRe = 1\n[time]\nintegrator = \"rkc\"\n", "bad.toml"), doctest::Contains("Re = 0"), Error);
   CHECK_THROWS_WITH_AS(parse_scene("[shell\nG = 1\n", "bad.toml"), doctest::Contains("bad.toml:1"), Error);
   CHECK_THROWS_WITH_AS(load_scene("/nonexistent/scene.toml"), doctest::Contains("/nonexistent/scene.toml"), Error);
 }
