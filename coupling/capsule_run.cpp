@@ -218,6 +218,7 @@ nlohmann::json run_capsule(const Scene& scene, const RunOptions& opt) {
   io.krylov_rtol = scene.krylov_rtol;
   io.refresh_every = scene.refresh_every;
   io.rkc_stages = scene.rkc_stages;
+  io.rkc_damping = scene.rkc_damping;
   io.viscosity = mu;
   Integrator integ(sys, io);
   const CapsuleDiagnostics diag(mesh);

@@ -292,10 +292,10 @@ StepReport Integrator::rkc_step(Points& x, double dt) {
       rkc_age_ = 0;
     }
     ++rkc_age_;
-    s = rkc_stages(1.2 * rkc_rho_ * dt);  // the RKC code's safety factor on the estimate
+    s = rkc_stages(1.2 * rkc_rho_ * dt, opt_.rkc_damping);  // the RKC code's safety factor on the estimate
   }
   Points xn = x;
-  coupling::rkc_step(rkc_coefficients(s), rhs, xn, F0, dt);
+  coupling::rkc_step(rkc_coefficients(s, opt_.rkc_damping), rhs, xn, F0, dt);
   if (!xn.allFinite()) {
     rep.converged = false;
     rep.message = "positions are not finite: the RKC step went unstable (reduce dt or set time.rkc_stages higher)";

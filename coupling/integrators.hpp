@@ -59,6 +59,7 @@ struct IntegratorOptions {
   int max_krylov = 300;       // per Newton iteration
   int refresh_every = 20;     // preconditioner refactorisation interval in steps (and when it degrades)
   int rkc_stages = 0;         // rkc: stages per step (0: from the spectral radius, 1.2 rho dt <= beta(s))
+  double rkc_damping = 2.0 / 13.0;  // rkc: eps of w0 = 1 + eps / s^2 (the RKC code's)
   double viscosity = 1.0;     // the fluid's (exterior) viscosity mu, for the Stokeslet model
 };
 

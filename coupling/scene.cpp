@@ -81,6 +81,7 @@ const std::map<std::string, std::map<std::string, Setter>>& keys() {
         {"krylov_rtol", field(&Scene::krylov_rtol)},
         {"refresh_every", field(&Scene::refresh_every)},
         {"rkc_stages", field(&Scene::rkc_stages)},
+        {"rkc_damping", field(&Scene::rkc_damping)},
         {"dt_min_factor", field(&Scene::dt_min_factor)},
         {"volume_correction", field(&Scene::volume_correction)},
         {"adaptive", field(&Scene::adaptive)},
@@ -267,6 +268,7 @@ void validate(const Scene& s) {
   range("time.krylov_rtol", s.krylov_rtol, 0, 1, true, true);
   check::int_range(where("time.refresh_every"), s.refresh_every, 1, INT_MAX);
   if (s.rkc_stages != 0) check::int_range(where("time.rkc_stages"), s.rkc_stages, 2, 1000);
+  range("time.rkc_damping", s.rkc_damping, 0, 100, true, true);
   range("time.dt_min_factor", s.dt_min_factor, 0, 1, true);
   if (s.adaptive && s.integrator == "euler")
     bad("time.adaptive", "needs an error estimate: use rk2, rkc, jfnk, preconditioned, jfnk_local or rosenbrock (euler has none)");
@@ -311,7 +313,7 @@ std::string scene_to_toml(const Scene& s) {
     << "\n\n[time]\nintegrator = \"" << s.integrator << "\"\ndt = " << num(s.dt) << "\nt_end = " << num(s.t_end)
     << "\noutput_every = " << num(s.output_every) << "\nvtk_every = " << num(s.vtk_every) << "\ncheckpoint_every = " << s.checkpoint_every
     << "\nnewton_tol = " << num(s.newton_tol) << "\nkrylov_rtol = " << num(s.krylov_rtol) << "\nrefresh_every = " << s.refresh_every
-    << "\nrkc_stages = " << s.rkc_stages
+    << "\nrkc_stages = " << s.rkc_stages << "\nrkc_damping = " << num(s.rkc_damping)
     << "\ndt_min_factor = " << num(s.dt_min_factor) << "\nvolume_correction = " << (s.volume_correction ? "true" : "false")
     << "\nadaptive = " << (s.adaptive ? "true" : "false") << "\ntolerance = " << num(s.tolerance) << "\ndt_max = " << num(s.dt_max)
     << "\n\n[checks]\nvolume_change = " << num(s.max_volume_change) << "\narea_change = " << num(s.max_area_change)

@@ -57,6 +57,7 @@ struct Scene {
   double krylov_rtol = 1e-2;
   int refresh_every = 20;
   int rkc_stages = 0;               // rkc: stages per step (0: from the spectral radius estimate)
+  double rkc_damping = 2.0 / 13.0;  // rkc: damping eps (larger: stiff modes damped faster, more stages)
   double dt_min_factor = 1.0 / 64;  // retries halve dt down to dt * this
   bool volume_correction = false;   // restore the enclosed volume after each step (docs/capsules.md)
   bool adaptive = false;            // adapt dt to the local error estimate (rk2, jfnk, preconditioned)

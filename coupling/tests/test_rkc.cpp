@@ -22,7 +22,7 @@ double amplification(const RKCCoefficients& c, double z) {
 }  // namespace
 
 TEST_CASE("RKC stability polynomial: second order, |R| <= 1 on [-beta, 0]") {
-  for (double eps : {0.0, kRKCDamping}) {
+  for (double eps : {0.0, kRKCDamping, 2.0}) {
     for (int s : {2, 3, 5, 10, 25, 60}) {
       const RKCCoefficients c = rkc_coefficients(s, eps);
       // second order: R(z) - e^z = O(z^3) (ratio 8 when z halves)

@@ -35,6 +35,12 @@ run rkc_adaptive_1e-3 --set 'time.integrator="rkc"' --set time.adaptive=true --s
 run rkc_adaptive_1e-4 --set 'time.integrator="rkc"' --set time.adaptive=true --set time.tolerance=1e-4
 run rkc_adaptive_1e-5 --set 'time.integrator="rkc"' --set time.adaptive=true --set time.tolerance=1e-5
 run rkc_adaptive_1e-6 --set 'time.integrator="rkc"' --set time.adaptive=true --set time.tolerance=1e-6
+for eps in 0.5 1 2 5; do  # stronger damping than the RKC code's 2/13 (fewer stiff transients left, more stages)
+  for tol in 1e-3 1e-4; do
+    run rkc_damping${eps}_adaptive_$tol --set 'time.integrator="rkc"' --set time.adaptive=true --set time.tolerance=$tol \
+      --set time.rkc_damping=$eps
+  done
+done
 for dt in 0.02 0.05; do
   run rkc_dt$dt --set 'time.integrator="rkc"' --set time.adaptive=false --set time.dt=$dt
 done
