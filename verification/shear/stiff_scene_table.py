@@ -4,7 +4,7 @@ dense-mobility assembly of the *_exact diagnostics, counted from their logs), Kr
 wall time, |D - D_ref| at t = 1 against the folder's `reference` run, and its largest value over the
 output times t = 0.1, 0.2, ... (max_t; the runs' outputs inside a step are dense output).
     python3 verification/shear/stiff_scene_table.py OUT "64^3 / 2562, G = 0.002"
--> OUT/stiff_scene.{txt,csv,json}"""
+-> OUT/stiff_scene.{txt,csv,json,png}"""
 import csv
 import json
 import os
@@ -57,3 +57,29 @@ with open(os.path.join(out, "stiff_scene.txt"), "w") as f:
         f.write(f"{r['config']:36s} {r['steps']:6d} {r['retries']:5d} {r['mean_dt']:8.4f} {r['fluid_solves']:7d} {r['accepted_solves']:7d} {r['solves_without_model']:7d} "
                 f"{r['krylov']:7d} {r['krylov_per_step']:7.2f} {r['wall_s']:8.1f} {r['D_error']:9.2e} {r['max_t_D_error'] or 0:9.2e} {r['max_abs_dV'] or 0:9.2e} {r['status']}\n")
 print(open(os.path.join(out, "stiff_scene.txt")).read())
+
+# Cost against error: fluid solves (those of the model's assembly left out) against |D(1) - D_ref|
+# and the largest error over the outputs, one marker per integrator, the reference run left out.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "plots"))
+from plot_common import pyplot, save_atomic  # noqa: E402
+
+plt = pyplot()
+if plt is not None:
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=False)
+    kinds = sorted({r["integrator"] for r in rows if r["config"] != "reference"})
+    markers = "osD^v<>phx*+"
+    for ax, key, title in ((axes[0], "D_error", "|D(1) - D_ref|"), (axes[1], "max_t_D_error", "max over t of |D - D_ref|")):
+        for i, k in enumerate(kinds):
+            pts = [(r["solves_without_model"], r[key]) for r in rows
+                   if r["integrator"] == k and r["config"] != "reference" and r[key] and r[key] > 0]
+            if pts:
+                ax.scatter(*zip(*pts), marker=markers[i % len(markers)], label=k)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("fluid solves to t = 1 (without the *_exact mobility assembly)")
+        ax.set_ylabel(title)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle(f"stiff scene: {label}")
+    fig.tight_layout()
+    save_atomic(fig, os.path.join(out, "stiff_scene.png"))
