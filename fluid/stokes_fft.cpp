@@ -141,7 +141,7 @@ void StokesFFT::run(const MacField& f, MacField& u, Field* p, const Walls& walls
       forward_chunk(c, f.w.data(), fw_);  // planes 0..nz-1 (plane 0 is a wall: ignored)
       if (q) forward_chunk(c, q->data(), fq_);
     }
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(dynamic, kKeysPerChunk)
     for (int key = 0; key < npairs; ++key) {
       const int m0 = key == 0 ? 1 : 0;
       if (key == 0) solve_mode0(walls, s, q != nullptr);

@@ -271,7 +271,7 @@ void StokesWindow::run(const MacField& f, MacField& u, Field* p, int fk0, int fk
       forward(j, mc, a1, f.v.data() + off + j * pr, sv_.data() + j * ps);
       forward(j, mf, a1 + 1, f.w.data() + off + j * pr, sw_.data() + j * ps);  // faces k0..k1
     }
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(dynamic, kKeysPerChunk)
     for (int key = 0; key < nkeys; ++key) {
       if (key == 0) solve_mode0(s);
       for (int my : {key, ny - key}) {  // the rows my, ny - my share the factors
