@@ -11,7 +11,6 @@
 
 #include "common/error.hpp"
 #include "coupling/local_mobility.hpp"
-#include "coupling/rkc.hpp"
 #include "coupling/stokeslet_mobility.hpp"
 
 namespace capsflow::coupling {
@@ -294,8 +293,9 @@ StepReport Integrator::rkc_step(Points& x, double dt) {
     ++rkc_age_;
     s = rkc_stages(1.2 * rkc_rho_ * dt, opt_.rkc_damping);  // the RKC code's safety factor on the estimate
   }
+  if (rkc_c_.s != s) rkc_c_ = rkc_coefficients(s, opt_.rkc_damping);
   Points xn = x;
-  coupling::rkc_step(rkc_coefficients(s, opt_.rkc_damping), rhs, xn, F0, dt);
+  coupling::rkc_step(rkc_c_, rhs, xn, F0, dt);
   if (!xn.allFinite()) {
     rep.converged = false;
     rep.message = "positions are not finite: the RKC step went unstable (reduce dt or set time.rkc_stages higher)";
@@ -307,7 +307,7 @@ StepReport Integrator::rkc_step(Points& x, double dt) {
   rep.error = inf_norm((12.0 * (x - xn) + (6.0 * dt) * (F0 + F1)) / 15.0);
   rep.error_order = 3;
   rkc_x_[0] = x;
-  rkc_u_[0] = F0;
+  rkc_u_[0].swap(F0);
   rkc_x_[1] = xn;
   rkc_u_[1].swap(F1);
   x.swap(xn);

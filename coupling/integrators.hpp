@@ -40,6 +40,7 @@
 
 #include "coupling/gmres.hpp"
 #include "coupling/ib_system.hpp"
+#include "coupling/rkc.hpp"
 
 namespace capsflow::coupling {
 
@@ -143,6 +144,7 @@ private:
   double rkc_rho_ = 0;          // spectral radius estimate (rkc), its power vector and age in steps
   Points rkc_v_;
   Points rkc_x_[2], rkc_u_[2];  // U at the last step's start and end (a retry starts again at its start)
+  RKCCoefficients rkc_c_;       // the last step's (rebuilt when s changes)
   int rkc_age_ = 0;
 };
 

@@ -8,6 +8,16 @@
 
 namespace capsflow::coupling {
 
+double rkc_beta(int s, double eps) {  // (w0 + 1) / w1, w1 = T_s'(w0) / T_s''(w0), the recurrences below
+  const double w0 = 1.0 + eps / (double(s) * s);
+  double T0 = 1, T1 = w0, dT0 = 0, dT1 = 1, d2T0 = 0, d2T1 = 0;
+  for (int j = 2; j <= s; ++j) {
+    const double T = 2 * w0 * T1 - T0, dT = 2 * T1 + 2 * w0 * dT1 - dT0, d2T = 4 * dT1 + 2 * w0 * d2T1 - d2T0;
+    T0 = T1, T1 = T, dT0 = dT1, dT1 = dT, d2T0 = d2T1, d2T1 = d2T;
+  }
+  return (w0 + 1) / (dT1 / d2T1);
+}
+
 RKCCoefficients rkc_coefficients(int s, double eps) {
   if (s < 2) throw Error("RKC: at least 2 stages, got " + std::to_string(s));
   if (!(eps >= 0)) throw Error("RKC: damping must be >= 0");
@@ -47,7 +57,8 @@ RKCCoefficients rkc_coefficients(int s, double eps) {
 int rkc_stages(double z, double eps) {
   if (!(z >= 0) || !std::isfinite(z)) throw Error("RKC: stability requirement rho dt must be finite and >= 0");
   int s = 2;
-  while (rkc_coefficients(s, eps).beta < z) {
+  if (!(eps >= 0)) throw Error("RKC: damping must be >= 0");
+  while (rkc_beta(s, eps) < z) {
     if (++s > 1000) throw Error("RKC: more than 1000 stages needed (rho dt = " + std::to_string(z) + "): reduce dt");
   }
   return s;

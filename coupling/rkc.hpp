@@ -27,6 +27,7 @@ struct RKCCoefficients {
 };
 constexpr double kRKCDamping = 2.0 / 13.0;
 RKCCoefficients rkc_coefficients(int s, double eps = kRKCDamping);
+double rkc_beta(int s, double eps = kRKCDamping);  // rkc_coefficients(s, eps).beta, without the tables
 // Smallest s >= 2 with beta(s) >= z (z = safety * rho * dt).
 int rkc_stages(double z, double eps = kRKCDamping);
 

@@ -50,6 +50,7 @@ TEST_CASE("RKC stage count is the smallest with beta(s) >= rho dt") {
     const int s = rkc_stages(z);
     CHECK(s >= 2);
     CHECK(rkc_coefficients(s).beta >= z);
+    CHECK(rkc_beta(s) == rkc_coefficients(s).beta);  // the same recurrences, bit for bit
     if (s > 2) CHECK(rkc_coefficients(s - 1).beta < z);
   }
   CHECK_THROWS(rkc_coefficients(1));
