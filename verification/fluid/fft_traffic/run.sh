@@ -21,6 +21,7 @@ g++ -O2 -std=c++17 -fopenmp -I"$SRC" "$HERE/window_loop.cpp" "$B/fluid/libcapsfl
 for n in 64 96 128; do "$W/stream_variants" $n; done
 for n in 64 96; do "$W/plan_flags" $n; done
 for r in 1 2 3; do for m in 0 1; do "$W/window_loop" 96 100 $m; done; done  # estimated vs measured plans
+for r in 1 2; do for t in 1 2; do "$W/window_loop" 96 200 0 $t; done; done  # one and two threads
 if command -v perf > /dev/null; then
   perf record -q -o "$W/perf.data" "$W/solve_loop" 64 800 2> /dev/null
   perf report -i "$W/perf.data" --no-children --sort dso 2> /dev/null | grep -E '^ +[0-9]' | head -4

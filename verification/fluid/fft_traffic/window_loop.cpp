@@ -1,8 +1,8 @@
 // One window solve (StokesWindow::solve_velocity) at N^3 on a window of N/3 planes, the force on
 // the window's inner planes and on N/3 rows: the median time of REPS solves, with the force's planes
-// named (planes) and with the rows band too (rows), for estimated (0) or measured (1) FFT plans.
-// docs/fluid.md "FFT planning".
-//   window_loop N REPS MEASURE
+// named (planes) and with the rows band too (rows), for estimated (0) or measured (1) FFT plans, on
+// THREADS threads (default 1). docs/fluid.md "FFT planning", docs/capsules.md (session 8, two threads).
+//   window_loop N REPS MEASURE [THREADS]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
     for (int k = w0 + 3; k < w1 - 3; ++k)
       for (int j = r0; j < r1; ++j)
         for (int i = 0; i < n; ++i) (*x)[g.idx(i, j, k)] = std::cos(0.0013 * (i + n * j + k));
-  set_threads(1);
+  set_threads(argc > 4 ? std::max(1, atoi(argv[4])) : 1);
   for (const bool rows : {false, true}) {
     std::vector<double> t;
     for (int r = 0; r < reps; ++r) {
