@@ -1,14 +1,16 @@
-// capsflow bim — the capsule of a scene (viscosity ratio 1) in unbounded simple shear by boundary
+// capsflow bim — the capsules of a scene (viscosity ratio 1) in unbounded simple shear by boundary
 // integrals: a second flow solver, independent of the grid, the kernel and the walls, to check the
 // immersed-boundary runs against (the validation report). It runs through the same driver as
 // `capsflow shear` (coupling/run/simulation.hpp) with the physics of bim/bim_physics.hpp, the
 // explicit midpoint rule at a fixed step and the membrane's compression tracked. Writes DIR/:
-// scene.toml, timeseries.csv, summary.json, checkpoint.bin (--resume), bim.png.
+// scene.toml, timeseries.csv (with every body's stresslet), suspension.csv (the particle stress),
+// summary.json, checkpoint.bin (--resume), bim.png (one body).
 //
 //   capsflow bim apps/scenes/sphere_nh_G0.1.toml --set time.t_end=2 --out out/bim
 //   capsflow bim apps/scenes/sphere_nh_G0.1.toml --set capsule.refine=3 --dt 0.0025 --threads 2
 //   capsflow bim apps/scenes/sphere_nh_G0.1.toml --compare out/shear   # overlay an IB run's D(t)
 //   capsflow bim apps/scenes/sphere_nh_G0.1.toml --membrane flat       # an independent membrane
+//   capsflow bim apps/scenes/two_capsules_shear.toml --dt 0.004               # two bodies
 #include <csignal>
 #include <cmath>
 #include <iostream>
@@ -57,8 +59,10 @@ void run(const Args& a) {
   ro.overwrite = a.overwrite;
   if (a.force && !a.resume) throw Error("--force: only with --resume");
   ro.progress = !a.quiet;
+  const int nb = scene.num_bodies();
   if (!a.quiet)
-    std::cerr << "capsflow bim: " << scene.source << " -> " << a.out << " (" << scene.body().shape << ", "
+    std::cerr << "capsflow bim: " << scene.source << " -> " << a.out << " ("
+              << (nb > 1 ? std::to_string(nb) + " bodies, " : std::string()) << scene.body().shape << ", "
               << scene.body().shell.law.name << ", G = " << scene.body().shell.G << ", unbounded shear, dt = " << a.dt
               << ", t_end = " << scene.time.t_end << ")\n";
   std::signal(SIGINT, bim_on_signal);
@@ -73,7 +77,8 @@ void run(const Args& a) {
   }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  if (!a.no_plot) {
+  if (!a.no_plot && nb > 1 && !a.quiet) std::cerr << "capsflow bim: no bim.png for several bodies (D(t) per body: timeseries.csv)\n";
+  if (!a.no_plot && nb == 1) {
     std::string args = "'" + a.out + "'";
     for (const auto& c : a.compare) args += " --compare '" + c + "'";
     verification::run_plot("plot_bim.py", args);
@@ -81,19 +86,26 @@ void run(const Args& a) {
   if (a.json) {
     std::cout << s.dump(2) << "\n";
   } else {
-    std::cout << "D_xz = " << s["final"]["D_xz"] << ", theta/pi = " << s["final"]["theta_over_pi"]
-              << " at t = " << s["t"] << ", max |dV/V| = " << s["max_abs_volume_change"] << "\n"
+    for (int b = 0; b < nb; ++b) {
+      const nlohmann::json& fin = nb > 1 ? s["bodies"][b]["final"] : s["final"];
+      if (nb > 1) std::cout << "body " << b << ": centroid " << fin["centroid"].dump() << ", ";
+      std::cout << "D_xz = " << fin["D_xz"] << ", theta/pi = " << fin["theta_over_pi"] << "\n";
+    }
+    const nlohmann::json& susp = s["suspension"];
+    const double phi = susp["volume_fraction"];  // (of the box of the scene: the ratios do not depend on it)
+    std::cout << "at t = " << s["t"] << ": [eta] = " << susp["intrinsic_viscosity"] << ", N1 = " << double(susp["N1"]) / phi
+              << ", N2 = " << double(susp["N2"]) / phi << " (per unit volume fraction), max |dV/V| = " << s["max_abs_volume_change"] << "\n"
               << "cost: " << s["cost"]["wall_seconds"] << " s, " << s["cost"]["fluid_solves"] << " velocity evaluations ("
               << s["nodes"] << " nodes)\n"
-              << "results: " << a.out << "/{timeseries.csv,summary.json,bim.png}\n";
+              << "results: " << a.out << "/{timeseries.csv,suspension.csv,summary.json" << (nb == 1 ? ",bim.png" : "") << "}\n";
   }
 }
 
 const RegisterCommand reg(
-    "bim", "the capsule of a scene in unbounded shear by boundary integrals (lambda = 1)", [](CLI::App& sub) {
+    "bim", "the capsules of a scene in unbounded shear by boundary integrals (lambda = 1)", [](CLI::App& sub) {
       auto a = std::make_shared<Args>();
       sub.add_option("scene", a->scene,
-                     "scene file (TOML): [capsule], [shell], time.t_end, time.output_every");
+                     "scene file (TOML): [capsule] or [[capsule]] entries, [shell], time.t_end, time.output_every");
       sub.add_option("--out", a->out, "run directory")->capture_default_str();
       sub.add_option("--set", a->overrides, "override a scene key: section.key=value (repeatable)");
       sub.add_option("--dt", a->dt, "time step (the explicit midpoint rule, fixed)")

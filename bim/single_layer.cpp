@@ -10,18 +10,20 @@ namespace {
 
 using V2 = Eigen::Vector2d;
 
+// A part of an element's parameter triangle (its corners) and its four halves.
+using Part = std::array<V2, 3>;
+std::array<Part, 4> halves(const Part& t) {
+  const V2 m01 = 0.5 * (t[0] + t[1]), m12 = 0.5 * (t[1] + t[2]), m20 = 0.5 * (t[2] + t[0]);
+  return {Part{t[0], m01, m20}, Part{m01, t[1], m12}, Part{m20, m12, t[2]}, Part{m12, m20, m01}};
+}
+
 // The rule `base` mapped onto every one of the 4^level sub-triangles of the reference triangle.
 std::vector<meshes::QuadPoint> subdivided(const meshes::TriangleRule& base, int level) {
-  std::vector<std::array<V2, 3>> tris{{V2(0, 0), V2(1, 0), V2(0, 1)}};
+  std::vector<Part> tris{{V2(0, 0), V2(1, 0), V2(0, 1)}};
   for (int l = 0; l < level; ++l) {
-    std::vector<std::array<V2, 3>> next;
-    for (const auto& t : tris) {
-      const V2 m01 = 0.5 * (t[0] + t[1]), m12 = 0.5 * (t[1] + t[2]), m20 = 0.5 * (t[2] + t[0]);
-      next.push_back({t[0], m01, m20});
-      next.push_back({m01, t[1], m12});
-      next.push_back({m20, m12, t[2]});
-      next.push_back({m12, m20, m01});
-    }
+    std::vector<Part> next;
+    for (const Part& t : tris)
+      for (const Part& h : halves(t)) next.push_back(h);
     tris.swap(next);
   }
   std::vector<meshes::QuadPoint> out;
@@ -73,18 +75,58 @@ inline void point_on(const Points& x, const Points& f, const meshes::Tri6& el, c
   J = a1.cross(a2).norm();
 }
 
+// int over a part of element `el` of G(x0 - y) f(y) dS (no 1/(8 pi mu)) for a target x0 off the
+// surface: the part is split into its halves while its centre is closer to x0 than near_factor x its
+// diameter (measured on the curved element), at most max_level times; otherwise the base rule.
+struct Split {
+  const Points &x, &f;
+  const meshes::Tri6& el;
+  const meshes::P2Basis& basis;
+  const meshes::TriangleRule& base;
+  double near_factor;
+  int max_level;
+  Eigen::Vector3d x0;
+
+  Eigen::Vector3d position(const V2& xi) const {
+    const meshes::P2Values N = basis.eval(xi.x(), xi.y());
+    Eigen::Vector3d y = Eigen::Vector3d::Zero();
+    for (int I = 0; I < 6; ++I) y += N.N[I] * x.row(el[I]).transpose();
+    return y;
+  }
+  void integrate(const Part& t, int level, Eigen::Vector3d& u) const {
+    if (level < max_level) {
+      const Eigen::Vector3d p0 = position(t[0]), p1 = position(t[1]), p2 = position(t[2]);
+      const double diam = std::max({(p1 - p0).norm(), (p2 - p1).norm(), (p0 - p2).norm()});
+      if ((x0 - position((t[0] + t[1] + t[2]) / 3.0)).norm() < near_factor * diam) {
+        for (const Part& h : halves(t)) integrate(h, level + 1, u);
+        return;
+      }
+    }
+    const V2 e1 = t[1] - t[0], e2 = t[2] - t[0];
+    const double det = std::abs(e1.x() * e2.y() - e1.y() * e2.x());
+    for (const meshes::QuadPoint& q : base.points) {
+      const V2 xi = t[0] + q.xi1 * e1 + q.xi2 * e2;
+      Eigen::Vector3d y, fq;
+      double J;
+      point_on(x, f, el, basis.eval(xi.x(), xi.y()), y, J, fq);
+      const Eigen::Vector3d d = x0 - y;
+      const double ir = 1.0 / d.norm();
+      u += (q.w * det * J * ir) * (fq + d * (d.dot(fq) * ir * ir));  // G . f
+    }
+  }
+};
+
 }  // namespace
 
 SingleLayer::SingleLayer(const meshes::SurfaceMesh& mesh, const SingleLayerOptions& opt)
-    : elems_(mesh.elems), topo_(meshes::build_topology(mesh)), opt_(opt) {
+    : elems_(mesh.elems), topo_(meshes::build_topology(mesh)), opt_(opt), base_(meshes::triangle_rule(opt.far_degree)) {
   if (opt.duffy_points < 2) throw Error("single layer: duffy_points must be >= 2");
   if (!(opt.near_factor > 0)) throw Error("single layer: near_factor must be positive");
-  const meshes::TriangleRule base = meshes::triangle_rule(opt.far_degree);
-  far_ = make_rule(base.points);
-  near2_ = make_rule(subdivided(base, 2));
-  near3_ = make_rule(subdivided(base, 3));
-  const meshes::P2Basis basis;
-  for (int k = 0; k < 6; ++k) duffy_[k] = make_rule(duffy(basis.node(k), opt.duffy_points));
+  if (opt.max_level < 1) throw Error("single layer: max_level must be >= 1");
+  far_ = make_rule(base_.points);
+  near2_ = make_rule(subdivided(base_, 2));
+  near3_ = make_rule(subdivided(base_, 3));
+  for (int k = 0; k < 6; ++k) duffy_[k] = make_rule(duffy(basis_.node(k), opt.duffy_points));
 }
 
 SingleLayer::Rule SingleLayer::make_rule(const std::vector<meshes::QuadPoint>& pts) const {
@@ -135,23 +177,21 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void stokeslet_sum(
 
 }  // namespace
 
-void SingleLayer::velocity(const Points& x, const Points& f, double mu, Points& u) const {
-  const int n = static_cast<int>(x.rows()), ne = static_cast<int>(elems_.size());
-  if (f.rows() != n) throw Error("single layer: density and positions differ in size");
-  // The sources of the far and near rules (they do not depend on the target), and the elements'
-  // size and centre.
-  Sources &far = far_src_, &near2 = near2_src_, &near3 = near3_src_;  // reused buffers
-  for (auto [S, r] : {std::pair{&far, &far_}, std::pair{&near2, &near2_}, std::pair{&near3, &near3_}}) {
+void SingleLayer::prepare(const Points& x, const Points& f, bool near) const {
+  const int ne = static_cast<int>(elems_.size());
+  std::vector<std::pair<Sources*, const Rule*>> rules{{&far_src_, &far_}};
+  if (near) rules.insert(rules.end(), {{&near2_src_, &near2_}, {&near3_src_, &near3_}});
+  for (auto [S, r] : rules) {
     S->per_element = static_cast<int>(r->points.size());
     for (int c = 0; c < 3; ++c)
       S->y[c].resize(static_cast<std::size_t>(ne) * S->per_element), S->g[c].resize(S->y[c].size());
   }
-  std::vector<Eigen::Vector3d> centre(ne);
-  std::vector<double> diam(ne);
+  centre_.resize(ne);
+  diam_.resize(ne);
 #pragma omp parallel for schedule(static)
   for (int e = 0; e < ne; ++e) {
     const meshes::Tri6& el = elems_[e];
-    for (auto [S, r] : {std::pair{&far, &far_}, std::pair{&near2, &near2_}, std::pair{&near3, &near3_}}) {
+    for (auto [S, r] : rules) {
       for (int q = 0; q < S->per_element; ++q) {
         Eigen::Vector3d y, fq;
         double J;
@@ -163,11 +203,18 @@ void SingleLayer::velocity(const Points& x, const Points& f, double mu, Points& 
     }
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
     for (int I = 0; I < 6; ++I) c += x.row(el[I]).transpose();
-    centre[e] = c / 6.0;
+    centre_[e] = c / 6.0;
     double d = 0;
     for (int a = 0; a < 3; ++a) d = std::max(d, (x.row(el[a]) - x.row(el[(a + 1) % 3])).norm());
-    diam[e] = d;
+    diam_[e] = d;
   }
+}
+
+void SingleLayer::velocity(const Points& x, const Points& f, double mu, Points& u) const {
+  const int n = static_cast<int>(x.rows()), ne = static_cast<int>(elems_.size());
+  if (f.rows() != n) throw Error("single layer: density and positions differ in size");
+  prepare(x, f, true);
+  const Sources &far = far_src_, &near2 = near2_src_, &near3 = near3_src_;
   u.resize(n, 3);
   const double scale = 1.0 / (8.0 * M_PI * mu);
 #pragma omp parallel for schedule(dynamic, 16)
@@ -193,9 +240,34 @@ void SingleLayer::velocity(const Points& x, const Points& f, double mu, Points& 
       replace(*p, nullptr, &duffy_[local]);
     }
     for (int e = 0; e < ne; ++e) {
-      const double dist = (X0 - centre[e]).norm();
-      if (dist >= opt_.near_factor * diam[e] || std::find(own0, own1, e) != own1) continue;
-      replace(e, dist < diam[e] ? &near3 : &near2, nullptr);
+      const double dist = (X0 - centre_[e]).norm();
+      if (dist >= opt_.near_factor * diam_[e] || std::find(own0, own1, e) != own1) continue;
+      replace(e, dist < diam_[e] ? &near3 : &near2, nullptr);
+    }
+    u.row(i) = scale * v.transpose();
+  }
+}
+
+void SingleLayer::velocity_at(const Points& x, const Points& f, double mu, const Points& targets, Points& u) const {
+  const int n = static_cast<int>(targets.rows()), ne = static_cast<int>(elems_.size());
+  if (f.rows() != x.rows()) throw Error("single layer: density and positions differ in size");
+  prepare(x, f, false);
+  const Sources& far = far_src_;
+  u.resize(n, 3);
+  const double scale = 1.0 / (8.0 * M_PI * mu);
+  const Part whole{V2(0, 0), V2(1, 0), V2(0, 1)};
+#pragma omp parallel for schedule(dynamic, 16)
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector3d X0 = targets.row(i).transpose();
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();
+    stokeslet_sum(far, 0, far.y[0].size(), X0, v);
+    for (int e = 0; e < ne; ++e) {  // near elements: the far rule's share replaced by the recursive split
+      if ((X0 - centre_[e]).norm() >= opt_.near_factor * diam_[e]) continue;
+      Eigen::Vector3d share = Eigen::Vector3d::Zero(), accurate = share;
+      stokeslet_sum(far, std::size_t(e) * far.per_element, std::size_t(e + 1) * far.per_element, X0, share);
+      const Split split{x, f, elems_[e], basis_, base_, opt_.near_factor, opt_.max_level, X0};
+      for (const Part& p : halves(whole)) split.integrate(p, 1, accurate);
+      v += accurate - share;
     }
     u.row(i) = scale * v.transpose();
   }

@@ -9,6 +9,11 @@
 //    each integrated with the Duffy map (its Jacobian cancels the 1/r singularity);
 //  * elements near the target (centroid closer than near_factor x diameter): the Gauss rule on
 //    4^L sub-triangles (L = 2, or 3 closer than one diameter).
+// At points off the surface (the nodes of other bodies, velocity_at) there is no singular element:
+// the near elements are split into halves recursively, each part again while its centre is closer
+// to the target than near_factor x its diameter (at most max_level times), and the far rule is used
+// on the parts. A target at distance d from the surface gets parts of size ~ d / near_factor, so the
+// accuracy does not fall as bodies come close (down to the size of the deepest parts).
 #include <array>
 #include <vector>
 
@@ -24,6 +29,7 @@ struct SingleLayerOptions {
   int far_degree = 5;        // Gauss rule on far elements (meshes::triangle_rule)
   int duffy_points = 10;     // Gauss-Legendre points per direction of a Duffy triangle
   double near_factor = 3.0;  // near: centroid distance < near_factor x element diameter
+  int max_level = 10;        // off-surface targets: deepest recursive split (parts of 4^-max_level of an element)
 };
 
 class SingleLayer {
@@ -39,6 +45,9 @@ class SingleLayer {
   // nodal densities f. Threaded over the targets (OpenMP); the result is independent of the
   // thread count.
   void velocity(const Points& x, const Points& f, double mu, Points& u) const;
+  // u at points off the surface (rows of `targets`), e.g. the nodes of other bodies: the far rule and
+  // the recursive split of near elements (see above). Threaded over the targets like velocity().
+  void velocity_at(const Points& x, const Points& f, double mu, const Points& targets, Points& u) const;
 
  private:
   struct Rule {
@@ -46,6 +55,9 @@ class SingleLayer {
     std::vector<meshes::P2Values> basis;
   };
   Rule make_rule(const std::vector<meshes::QuadPoint>& pts) const;
+  // The sources of the far rule (and with near = true of the two near rules) for positions x and
+  // density f, and every element's centre and diameter, into the reused buffers.
+  void prepare(const Points& x, const Points& f, bool near) const;
   // int over element e of G(x0 - y) f(y) dS with rule r (no 1/(8 pi mu)); adds to u.
   void integrate(const Points& x, const Points& f, int e, const Rule& r, const Eigen::Vector3d& x0,
                  Eigen::Vector3d& u) const;
@@ -53,9 +65,13 @@ class SingleLayer {
   std::vector<meshes::Tri6> elems_;
   meshes::Topology topo_;
   SingleLayerOptions opt_;
+  meshes::P2Basis basis_;
+  meshes::TriangleRule base_;  // the far rule's points (mapped onto the parts of a recursive split)
   Rule far_, near2_, near3_;
   std::array<Rule, 6> duffy_;                        // apex at local node 0..5
   mutable Sources far_src_, near2_src_, near3_src_;  // per call, kept to reuse the memory (not thread-safe)
+  mutable std::vector<Eigen::Vector3d> centre_;
+  mutable std::vector<double> diam_;
 };
 
 }  // namespace capsflow::bim

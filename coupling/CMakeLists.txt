@@ -18,6 +18,7 @@ set(COUPLING_SOURCES
   bodies/diagnostics.cpp
   bodies/element_family.cpp
   bodies/shell_structure.cpp
+  bodies/stresslet.cpp
   bodies/subdivision_structure.cpp
   bodies/volume_correction.cpp
   time/dense_output.cpp
@@ -47,6 +48,7 @@ set(COUPLING_SOURCES
   run/simulation_setup.cpp
   run/simulation_summary.cpp
   run/snapshots.cpp
+  run/suspension.cpp
   run/timeseries.cpp
 )
 set(COUPLING_HEADERS
@@ -66,6 +68,7 @@ set(COUPLING_HEADERS
   bodies/diagnostics.hpp
   bodies/element_family.hpp
   bodies/shell_structure.hpp
+  bodies/stresslet.hpp
   bodies/subdivision_structure.hpp
   bodies/volume_correction.hpp
   time/dense_output.hpp
@@ -92,6 +95,7 @@ set(COUPLING_HEADERS
   run/simulation.hpp
   run/simulation_parts.hpp
   run/snapshots.hpp
+  run/suspension.hpp
   run/timeseries.hpp
 )
 set(COUPLING_DEPS capsflow::fluid capsflow::shell capsflow::meshes capsflow::common Eigen3::Eigen capsflow_suitesparse
@@ -113,6 +117,7 @@ set(COUPLING_UNIT_TESTS
   tests/test_step_controller.cpp
   tests/test_background.cpp
   tests/test_contact.cpp
+  tests/test_stresslet.cpp
 )
 capsflow_add_tests(coupling_unit LABEL unit SOURCES ${COUPLING_UNIT_TESTS} DEPS capsflow::coupling)
 

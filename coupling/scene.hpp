@@ -62,7 +62,7 @@ struct TimeSpec {
   double dt, t_end, output_every, vtk_every, flow_every, newton_tol, krylov_rtol, rkc_damping, dt_min_factor, tolerance,
       dt_max;
   int checkpoint_every, refresh_every, rkc_stages;
-  bool volume_correction, adaptive;
+  bool volume_correction, adaptive, stress;
   TimeSpec();
 };
 

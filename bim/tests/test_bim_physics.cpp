@@ -67,7 +67,7 @@ TEST_CASE("bim: the flat-triangle membrane follows the shell's early deformation
   CHECK(flat < 0.1);  // below the kinematic t / 2: the membrane resists
 }
 
-TEST_CASE("bim: viscosity ratio other than 1, several bodies, subdivision elements and a bad step are refused") {
+TEST_CASE("bim: viscosity ratio other than 1, subdivision elements and a bad step are refused") {
   coupling::Scene s = scene(0.1, 1);
   bim::BimOptions b;
   s.flow.lambda = 5;
@@ -77,7 +77,8 @@ TEST_CASE("bim: viscosity ratio other than 1, several bodies, subdivision elemen
   CHECK_THROWS_WITH_AS(bim::run_bim(s, options("bad"), b, 0.01), doctest::Contains("shell.element"), Error);
   s.body().shell.element = "p2";
   s.bodies.push_back(s.body());
-  CHECK_THROWS_WITH_AS(bim::run_bim(s, options("bad"), b, 0.01), doctest::Contains("one body"), Error);
+  s.body(1).shell.element = "subdivision";
+  CHECK_THROWS_WITH_AS(bim::run_bim(s, options("bad"), b, 0.01), doctest::Contains("capsule[1].shell.element"), Error);
   s.bodies.pop_back();
   CHECK_THROWS_WITH_AS(bim::run_bim(s, options("bad"), b, -1), doctest::Contains("--dt"), Error);
 }
@@ -114,4 +115,29 @@ TEST_CASE("bim: an interrupted run resumes bit for bit") {
   const coupling::Points xa = coupling::checkpoint_positions(a.out + "/checkpoint.bin");
   const coupling::Points xb = coupling::checkpoint_positions(b.out + "/checkpoint.bin");
   CHECK((xa - xb).cwiseAbs().maxCoeff() == 0.0);
+}
+
+TEST_CASE("bim: two capsules, each the other's image under the half-turn about the pair's centre, far apart alone") {
+  // (x, z) -> (-x, -z) about the pair's centre maps the shear and the pair onto themselves, so the
+  // two bodies deform alike and move oppositely; the interaction shows against a lone capsule.
+  coupling::Scene s = scene(0.5, 1);
+  s.time.output_every = 0.25;
+  s.bodies = {s.body(), s.body()};
+  s.body(0).center = coupling::Vec3{6.5, 5, -0.3};
+  s.body(1).center = coupling::Vec3{3.5, 5, 0.3};
+  const nlohmann::json r = bim::run_bim(s, options("pair"), bim::BimOptions{}, 0.01);
+  const nlohmann::json alone = bim::run_bim(scene(0.5, 1), options("alone"), bim::BimOptions{}, 0.01);
+  const nlohmann::json &f0 = r["bodies"][0]["final"], &f1 = r["bodies"][1]["final"];
+  const double D0 = f0["D_xz"], D1 = f1["D_xz"], Da = alone["final"]["D_xz"];
+  const double dz0 = double(f0["centroid"][2]) + 0.3, dz1 = double(f1["centroid"][2]) - 0.3;
+  MESSAGE("D: " << D0 << ", " << D1 << " (alone " << Da << "); z drift " << dz0 << ", " << dz1);
+  CHECK(std::abs(D0 - D1) < 0.02 * std::abs(D0 - Da));
+  CHECK(std::abs(D0 - Da) > 1e-4);
+  CHECK(std::abs(dz0 + dz1) < 0.02 * std::abs(dz0));
+  CHECK(double(f1["centroid"][0]) - 5 == doctest::Approx(5 - double(f0["centroid"][0])).epsilon(1e-3));
+  CHECK(r["suspension"]["intrinsic_viscosity"].is_number());
+  s.body(0).center = coupling::Vec3{25, 5, 0};  // 20 radii apart: nearly alone
+  s.body(1).center = coupling::Vec3{5, 5, 0};
+  const nlohmann::json far = bim::run_bim(s, options("far"), bim::BimOptions{}, 0.01);
+  CHECK(std::abs(double(far["bodies"][1]["final"]["D_xz"]) - Da) < 0.05 * std::abs(D0 - Da));
 }

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Dense>
+
 #include "coupling/bodies/diagnostics.hpp"
 #include "coupling/run/run_checks.hpp"
 
@@ -20,6 +22,7 @@ struct BodyOutput {
   double volume_corrected = 0;
   double min_tension = NAN, compressed = NAN;  // checks.compression: over Gs; area fraction below -0.05 Gs
   double min_gap = 1e300, wall_gap = 1e300;      // to another body's markers (capped), to the walls' band
+  Eigen::Matrix3d stresslet = Eigen::Matrix3d::Zero();  // time.stress: over mu gammadot V (V the body's volume)
 };
 
 // Counters of the latest accepted step (0 before the first).

@@ -277,6 +277,10 @@ std::vector<KeyDef> time_keys() {
           "where the flow field is written: the shear plane y = ly/2 (xz), or the whole box (box)", KeyKind::Output)
           .choose({"xz", "box"})
           .when("time.flow_every > 0", [](const Scene& s, int) { return s.time.flow_every > 0; }),
+      key("stress", &TimeSpec::stress, false, any(), "",
+          "the particle stress at every output: each body's stresslet (time series columns S_xx ... S_yz over "
+          "mu gammadot V) and the suspension's effective viscosity and normal-stress differences (suspension.csv)",
+          KeyKind::Physics),
       key("checkpoint_every", &TimeSpec::checkpoint_every, 25, interval(1, INT_MAX), "steps", "checkpoint interval",
           KeyKind::Output),
       key("newton_tol", &TimeSpec::newton_tol, 1e-7, positive(), "a", "Newton tolerance on ||g||_inf of (69)")

@@ -3,6 +3,10 @@
 #include <cmath>
 
 #include "common/error.hpp"
+#include "coupling/bodies/stresslet.hpp"
+#include "coupling/ib/background_flow.hpp"
+#include "coupling/ib/indicator.hpp"
+#include "coupling/ib/spreading.hpp"
 #include "coupling/run/simulation_parts.hpp"
 
 namespace capsflow::coupling {
@@ -58,15 +62,49 @@ void Simulation::Parts::output(double t, const Points& x, bool snapshot) {
     const std::string& f = e.bodies.back().failed;
     if (!f.empty()) failed += (failed.empty() ? "" : "+") + f;
   }
+  // the flow field, when an output needs it: a flow snapshot, or the viscosity contrast's or the
+  // channel's part of the particle stress
+  const bool flow_out = flow_stride > 0 && next_output % flow_stride == 0;
+  const bool need_field = flow_out || (scene.time.stress && (scene.flow.lambda != 1.0 || suspension_channel()));
+  fluid::MacField u;
+  fluid::Field p;
+  const fluid::Grid* g = need_field ? physics->flow_field(x, u, p) : nullptr;
+  if (scene.time.stress) stresses(e.bodies, x, g, u);
   for (std::size_t b = 0; b < e.bodies.size(); ++b) series[b].push_back(e.bodies[b].sample);
   timeseries->add(e);
+  if (scene.time.stress) suspension->add(t, e.bodies, flow_rate_ratio(g, u));
   if (snapshot) snapshots->write(e, *bodies, x, next_vtk++);
-  if (flow_stride > 0 && next_output % flow_stride == 0) {
-    fluid::MacField u;
-    fluid::Field p;
-    if (const fluid::Grid* g = physics->flow_field(x, u, p)) flow_snapshots->write(t, next_output, *g, u, p);
-  }
+  if (flow_out && g) flow_snapshots->write(t, next_output, *g, u, p);
   latest = std::move(e);
+}
+
+// Each body's stresslet over mu gammadot V (bodies/stresslet.hpp); with lambda != 1 its contrast part
+// from the flow field at the surface's quadrature points.
+void Simulation::Parts::stresses(std::vector<BodyOutput>& out, const Points& x, const fluid::Grid* g, const fluid::MacField& u) {
+  for (int b = 0; b < bodies->size(); ++b) {
+    BodyOutput& o = out[std::size_t(b)];
+    const Points xb = bodies->size() == 1 ? x : bodies->block(x, b);
+    Eigen::Matrix3d S = force_stresslet(xb, o.forces, o.report.centroid);
+    if (scene.flow.lambda != 1.0 && g) {
+      const SurfaceQuadrature q = surface_quadrature((*bodies)[b].surface(), o.surface, 4);
+      Points U;
+      interpolate(Stencil(*g, q.x, "quadrature point", parse_kernel(scene.flow.kernel.c_str())), u, U);
+      S += contrast_stresslet(U, q.n_area, 1.0, scene.flow.lambda);
+    }
+    o.stresslet = S / o.report.volume;  // (mu = gammadot = 1)
+  }
+}
+
+// The mean flow rate over the channel's without bodies (1 for a shear: not reported).
+double Simulation::Parts::flow_rate_ratio(const fluid::Grid* g, const fluid::MacField& u) const {
+  if (!g || !suspension_channel()) return 1.0;
+  const auto bg = make_background(scene.flow);
+  double q = 0, q0 = 0;
+  for (int k = 0; k < g->nz; ++k) {
+    q0 += bg->u_at_plane(k, *g) * double(g->plane());
+    for (std::size_t n = std::size_t(k) * g->plane(); n < std::size_t(k + 1) * g->plane(); ++n) q += u.u[n];
+  }
+  return q / q0;
 }
 
 bool Simulation::Parts::any_failed(std::initializer_list<const char*> names) const {
@@ -80,6 +118,7 @@ void Simulation::Parts::keep() {
   kept.next_vtk = next_vtk;
   kept.rows = timeseries->size();
   kept.samples = series.front().size();
+  kept.t = ctl->state().t;
   kept.bodies.clear();
   kept.checks.clear();
   for (int b = 0; b < bodies->size(); ++b) {
@@ -92,6 +131,7 @@ void Simulation::Parts::restore() {
   next_output = kept.next_output;
   next_vtk = kept.next_vtk;
   timeseries->truncate(kept.rows);
+  if (suspension) suspension->truncate(kept.t);
   for (auto& s : series) s.resize(kept.samples);
   for (int b = 0; b < bodies->size(); ++b) {
     (*bodies)[b].load(kept.bodies[std::size_t(b)], "the last sound state");

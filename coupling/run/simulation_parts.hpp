@@ -15,6 +15,7 @@
 #include "coupling/run/run_checks.hpp"
 #include "coupling/run/simulation.hpp"
 #include "coupling/run/snapshots.hpp"
+#include "coupling/run/suspension.hpp"
 #include "coupling/run/timeseries.hpp"
 #include "coupling/time/integrator.hpp"
 #include "coupling/time/step_controller.hpp"
@@ -35,6 +36,9 @@ struct Simulation::Parts {
   int outputs_of(const AcceptedStep& a, double t_stop, bool& sound_step);
   // outputs (simulation_output.cpp)
   void output(double t, const Points& x, bool snapshot);
+  void stresses(std::vector<BodyOutput>& out, const Points& x, const fluid::Grid* g, const fluid::MacField& u);
+  double flow_rate_ratio(const fluid::Grid* g, const fluid::MacField& u) const;
+  bool suspension_channel() const { return scene.flow.background == "poiseuille"; }
   BodyOutput measure_body(int b, double t, const Points& x, const Contact::Gaps& gaps);
   bool any_failed(std::initializer_list<const char*> names) const;
   bool blown() const { return any_failed({"non_finite", "energy_growth"}); }
@@ -64,6 +68,7 @@ struct Simulation::Parts {
   std::unique_ptr<Timeseries> timeseries;
   std::unique_ptr<Snapshots> snapshots;
   std::unique_ptr<FlowSnapshots> flow_snapshots;  // (time.flow_every > 0)
+  std::unique_ptr<SuspensionStress> suspension;   // (time.stress)
   std::unique_ptr<Progress> progress;
   std::vector<std::vector<OutputSample>> series;  // per body, for the summary
   std::vector<std::string> warnings;              // keys without effect
@@ -78,6 +83,7 @@ struct Simulation::Parts {
   struct Sound {
     long next_output = 0, next_vtk = 0;
     std::size_t rows = 0, samples = 0;
+    double t = 0;
     std::vector<std::string> bodies, checks;
   } kept;
 };

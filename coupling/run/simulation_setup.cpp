@@ -55,7 +55,7 @@ void Simulation::Parts::build(const PhysicsFactory& make_physics) {
                         n > 1 ? "body " + std::to_string(b) + ": " : "");
   series.assign(std::size_t(n), {});
   const bool positions = n > 1 || scene.flow.background != "shear";
-  timeseries = std::make_unique<Timeseries>(dir + "/timeseries.csv", n, scene.checks.compression, positions);
+  timeseries = std::make_unique<Timeseries>(dir + "/timeseries.csv", n, scene.checks.compression, positions, scene.time.stress);
   if (const Contact* ct = bodies->contact(); ct && n > 1)
     for (RunChecks& rc : checks) rc.set_min_gap(scene.checks.min_gap * ct->settings().range / scene.flow.contact_range);
   snapshots = std::make_unique<Snapshots>(dir, opt.resume);
@@ -63,6 +63,11 @@ void Simulation::Parts::build(const PhysicsFactory& make_physics) {
   vtk_stride = scene.time.vtk_every > 0 ? std::lround(scene.time.vtk_every / scene.time.output_every) : 0;
   flow_stride = scene.time.flow_every > 0 ? std::lround(scene.time.flow_every / scene.time.output_every) : 0;
   if (flow_stride > 0) flow_snapshots = std::make_unique<FlowSnapshots>(dir, opt.resume, scene.time.flow_region);
+  if (scene.time.stress) {
+    const FlowSpec& f = scene.flow;
+    suspension = std::make_unique<SuspensionStress>(dir + "/suspension.csv", f.length(0) * f.length(1) * f.length(2),
+                                                    f.background == "poiseuille", opt.resume, opt.resume ? c.t : 0.0);
+  }
   if (opt.resume) resume(c, then);
   else ctl->start(bodies->initial_markers());
   write_atomic(dir + "/scene.toml", scene_to_toml(scene));

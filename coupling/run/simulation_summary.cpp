@@ -59,6 +59,11 @@ nlohmann::json Simulation::Parts::body_summary(int b, const Points& x) const {
   j["final"]["theta_over_pi"] = body.phase().state().theta / M_PI;
   j["steady"] = steadiness(series[std::size_t(b)], scene.checks.steady_window, scene.checks.steady_tol, scene.checks.steady_theta_tol).json();
   j["checks"] = checks[std::size_t(b)].summary();
+  if (scene.time.stress && std::size_t(b) < latest.bodies.size()) {  // over mu gammadot V, at the latest output
+    const Eigen::Matrix3d& S = latest.bodies[std::size_t(b)].stresslet;
+    j["stresslet"] = {{"t", latest.t}, {"S_xx", S(0, 0)}, {"S_yy", S(1, 1)}, {"S_zz", S(2, 2)}, {"S_xy", S(0, 1)},
+                      {"S_xz", S(0, 2)}, {"S_yz", S(1, 2)}, {"N1", S(0, 0) - S(2, 2)}, {"N2", S(2, 2) - S(1, 1)}};
+  }
   return j;
 }
 
@@ -104,6 +109,7 @@ nlohmann::json Simulation::Parts::summary(const std::string& status, const StepF
   s["warnings"] = warnings;
   s["bodies"] = nlohmann::json::array();
   for (int b = 0; b < bodies->size(); ++b) s["bodies"].push_back(body_summary(b, st.x));
+  if (suspension) s["suspension"] = suspension->last();
   nlohmann::json c = {{"wall_seconds", wall0 + wall.seconds()},
                       {"fluid_solves", st.evaluations},
                       {"fluid_solves_per_step", double(st.evaluations) / double(std::max(1L, st.step))},

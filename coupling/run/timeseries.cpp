@@ -17,7 +17,8 @@ std::string Timeseries::header() const {
          "D_xz,theta,alpha,delta,volume_change,area_change,centroid_drift,newton,krylov,fluid_solves,dt,wall_seconds,"
          "volume_corrected,residual,error_estimate,energy,min_angle_deg,max_aspect_ratio,checks" +
          (compression_ ? ",min_tension_over_Gs,compressed_area_fraction" : "") +
-         (positions_ ? ",centroid_x,centroid_y,centroid_z,min_gap,wall_gap" : "");
+         (positions_ ? ",centroid_x,centroid_y,centroid_z,min_gap,wall_gap" : "") +
+         (stress_ ? ",S_xx,S_yy,S_zz,S_xy,S_xz,S_yz" : "");
 }
 
 void Timeseries::add(const OutputEvent& e) {
@@ -35,6 +36,10 @@ void Timeseries::add(const OutputEvent& e) {
     if (compression_) l << ',' << o.min_tension << ',' << o.compressed;
     if (positions_)
       l << ',' << r.centroid.x() << ',' << r.centroid.y() << ',' << r.centroid.z() << ',' << o.min_gap << ',' << o.wall_gap;
+    if (stress_) {
+      const Eigen::Matrix3d& S = o.stresslet;
+      l << ',' << S(0, 0) << ',' << S(1, 1) << ',' << S(2, 2) << ',' << S(0, 1) << ',' << S(0, 2) << ',' << S(1, 2);
+    }
     rows_.push_back(l.str());
   }
   write();

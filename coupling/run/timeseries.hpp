@@ -13,8 +13,9 @@ class Timeseries {
 public:
   // compression: the columns min_tension_over_Gs, compressed_area_fraction at the end; positions
   // (several bodies, a channel): centroid_x, centroid_y, centroid_z, min_gap, wall_gap.
-  Timeseries(std::string path, int bodies, bool compression = false, bool positions = false)
-      : path_(std::move(path)), bodies_(bodies), compression_(compression), positions_(positions) {}
+  // stress: S_xx, S_yy, S_zz, S_xy, S_xz, S_yz (the stresslet over mu gammadot V).
+  Timeseries(std::string path, int bodies, bool compression = false, bool positions = false, bool stress = false)
+      : path_(std::move(path)), bodies_(bodies), compression_(compression), positions_(positions), stress_(stress) {}
   std::string header() const;
   // Appends the event's rows and rewrites the file.
   void add(const OutputEvent& e);
@@ -34,7 +35,7 @@ private:
   void write() const;
   std::string path_;
   int bodies_;
-  bool compression_, positions_;
+  bool compression_, positions_, stress_;
   std::vector<std::string> rows_;
 };
 

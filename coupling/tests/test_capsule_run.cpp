@@ -517,6 +517,45 @@ TEST_CASE("several bodies: two capsules a half box apart are images of each othe
   CHECK((run_interrupted(s, b, 3) - checkpoint_positions(d + "/checkpoint.bin")).cwiseAbs().maxCoeff() == 0.0);
 }
 
+// The last row's value of a column of a CSV file.
+static double last_value(const std::string& path, const std::string& column) {
+  std::ifstream in(path);
+  std::string header, line, last;
+  std::getline(in, header);
+  while (std::getline(in, line)) last = line;
+  std::stringstream h(header), r(last);
+  std::string name, value;
+  while (std::getline(h, name, ',') && std::getline(r, value, ','))
+    if (name == column) return std::stod(value);
+  FAIL("no column " << column << " in " << path);
+  return 0;
+}
+
+TEST_CASE("particle stress: a stiff capsule's intrinsic viscosity tends to Einstein's 5/2 under refinement") {
+  // G = 0.02 (Ca on Gs 0.06): nearly rigid, [mu] = 5/2 - O(Ca^2) (Barthes-Biesel & Chhim 1981);
+  // the regularised force's stresslet converges to it at second order in the grid spacing
+  double S[2];
+  const int n[2] = {32, 48};
+  for (int i = 0; i < 2; ++i) {
+    Scene s = tiny("rk2", 1.0);
+    s.flow.n = n[i];
+    s.body().refine = 2 + i;
+    s.body().shell.G = 0.02;
+    s.time.adaptive = true;
+    s.time.stress = true;
+    s.time.output_every = 0.5;
+    const std::string d = tmpdir("stress_n" + std::to_string(n[i]));
+    run_capsule(s, quiet(d));
+    S[i] = last_value(d + "/timeseries.csv", "S_xz");
+    CHECK(last_value(d + "/suspension.csv", "effective_viscosity") ==
+          doctest::Approx(1 + S[i] * last_value(d + "/suspension.csv", "volume_fraction")).epsilon(1e-8));
+  }
+  const double r = std::pow(48.0 / 32.0, 2), extrapolated = (r * S[1] - S[0]) / (r - 1);
+  MESSAGE("S_xz / (mu gammadot V): " << S[0] << " (32^3), " << S[1] << " (48^3), extrapolated " << extrapolated);
+  CHECK(S[1] < S[0]);
+  CHECK(std::abs(extrapolated - 2.5) < 0.25);
+}
+
 TEST_CASE("grids of any shape: a longer periodic box and more cells change D only by the images' effect") {
   Scene s = tiny("rk2");
   const nlohmann::json cube = run_capsule(s, quiet(tmpdir("grid_cube")));
