@@ -71,8 +71,12 @@ void run(const Args& a) {
     std::cerr << "capsflow shear: " << scene.source << " -> " << a.out << " (";
     if (scene.num_bodies() > 1) std::cerr << scene.num_bodies() << " bodies, first: ";
     const double Ca = b.shell.G / shell::law_info(b.shell.law.name).shear_modulus;  // mu gammadot a / Gs
-    std::cerr << (b.mesh_file.empty() ? b.shape : b.mesh_file) << ", " << b.shell.law.name << ", G = " << b.shell.G
-              << " (Ca = mu gammadot a / Gs = " << Ca << "), grid " << f.cells(0);
+    std::cerr << (b.mesh_file.empty() ? b.shape : b.mesh_file) << ", " << b.shell.law.name << ", G = " << b.shell.G;
+    if (f.background == "poiseuille")  // the channel's capillary number on its centreline speed
+      std::cerr << " (Ca = mu u_max / Gs = " << Ca * f.u_max << ", u_max = " << f.u_max << ")";
+    else
+      std::cerr << " (Ca = mu gammadot a / Gs = " << Ca << ")";
+    std::cerr << ", grid " << f.cells(0);
     if (f.cells(1) != f.cells(0) || f.cells(2) != f.cells(0)) std::cerr << "x" << f.cells(1) << "x" << f.cells(2);
     else std::cerr << "^3";
     std::cerr << ", " << scene.time.integrator << (scene.time.adaptive ? ", adaptive from dt = " : ", dt = ") << scene.time.dt

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "bim/flat_membrane.hpp"
+#include "coupling/bodies/placement.hpp"
 #include "bim/surface_density.hpp"
 #include "common/error.hpp"
 #include "meshes/triangle_quadrature.hpp"
@@ -143,6 +144,11 @@ void use_flat_membranes(const coupling::Scene& s, coupling::BodySet& bodies, con
 
 std::unique_ptr<coupling::Physics> make_bim_physics(const coupling::Scene& s, coupling::BodySet& bodies, const BimOptions& o) {
   check_bim_scene(s, o);
+  std::vector<meshes::SurfaceMesh> surfaces;  // no box: overlaps only
+  for (int b = 0; b < bodies.size(); ++b) surfaces.push_back(bodies[b].mesh());
+  coupling::Box unbounded;
+  unbounded.bounded = false;
+  coupling::check_placement(surfaces, unbounded, s.source);
   use_flat_membranes(s, bodies, o);
   return std::make_unique<BimPhysics>(bodies, o);
 }

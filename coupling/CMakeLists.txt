@@ -15,6 +15,7 @@ set(COUPLING_SOURCES
   bodies/body.cpp
   bodies/body_set.cpp
   bodies/contact.cpp
+  bodies/placement.cpp
   bodies/diagnostics.cpp
   bodies/element_family.cpp
   bodies/shell_structure.cpp
@@ -65,6 +66,7 @@ set(COUPLING_HEADERS
   bodies/body.hpp
   bodies/body_set.hpp
   bodies/contact.hpp
+  bodies/placement.hpp
   bodies/diagnostics.hpp
   bodies/element_family.hpp
   bodies/shell_structure.hpp
@@ -118,6 +120,7 @@ set(COUPLING_UNIT_TESTS
   tests/test_background.cpp
   tests/test_contact.cpp
   tests/test_stresslet.cpp
+  tests/test_placement.cpp
 )
 capsflow_add_tests(coupling_unit LABEL unit SOURCES ${COUPLING_UNIT_TESTS} DEPS capsflow::coupling)
 

@@ -38,7 +38,7 @@ struct ShellSpec {
 
 struct BodySpec {
   std::string shape, base, mesh_file;
-  double ratio, theta0;
+  double ratio, theta0, radius;
   int refine;
   std::optional<Vec3> center;  // unset: the centre of the box
   ShellSpec shell;

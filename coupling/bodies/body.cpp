@@ -29,6 +29,7 @@ meshes::SurfaceMesh body_mesh(const Scene& s, int b) {
     spec.theta0 = c.theta0;
     m = meshes::make_shape(spec);
   }
+  if (c.radius != 1.0) m.x *= c.radius;
   const Vec3 p = s.center(b);
   m.x.rowwise() += Eigen::RowVector3d(p[0], p[1], p[2]);  // (the box centre by default; walls at z = -+lz/2)
   return m;

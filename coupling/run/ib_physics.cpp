@@ -1,5 +1,7 @@
 #include "coupling/run/ib_physics.hpp"
 
+#include "coupling/bodies/placement.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -74,6 +76,9 @@ IBPhysics::IBPhysics(const Scene& s, BodySet& bodies, const RunContext& ctx)
   int nodes = 0;
   for (int b = 0; b < bodies.size(); ++b) nodes += bodies[b].mesh().num_nodes();
   check_memory(s, nodes);
+  std::vector<meshes::SurfaceMesh> surfaces;
+  for (int b = 0; b < bodies.size(); ++b) surfaces.push_back(bodies[b].mesh());
+  check_placement(surfaces, Box{grid_.lx, grid_.ly, grid_.lz, true}, s.source);
   for (int b = 0; b < bodies.size(); ++b) check_wall_clearance(grid_, bodies[b].mesh().x, "capsule node", kernel_);
   check_wall_clearance(grid_, bodies.initial_markers(), "capsule marker", kernel_);
   plans(s, ctx);

@@ -174,6 +174,9 @@ std::vector<KeyDef> body_keys() {
           "a run records it as an absolute path; the run fingerprints the mesh itself)",
           KeyKind::Free),
       key("theta0", &BodySpec::theta0, 0.0, finite(), "rad", "initial rotation about the vorticity (y) axis"),
+      key("radius", &BodySpec::radius, 1.0, interval(0.05, 100, false, false), "a",
+          "size: the mesh (its equal-volume radius 1) is scaled by this factor about its centre; G and the "
+          "thickness keep their values, so the body's own capillary number mu gammadot r / (E h) is G x radius"),
       center_key(),
   };
 }

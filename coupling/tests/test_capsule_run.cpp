@@ -180,7 +180,8 @@ TEST_CASE("every shipped scene runs (tiny size)") {
     if (entry.path().extension() != ".toml") continue;
     CAPTURE(entry.path().string());
     Scene s = load_scene(entry.path().string());
-    for (const char* o : {"flow.n=16", "capsule.refine=1", "time.t_end=0.06", "time.output_every=0.02", "time.vtk_every=0.04"})
+    if (s.num_bodies() == 1) apply_override(s, "flow.n=16");  // (several bodies: their grid, placed for it)
+    for (const char* o : {"capsule.refine=1", "time.t_end=0.06", "time.output_every=0.02", "time.vtk_every=0.04"})
       apply_override(s, o);
     const nlohmann::json r = run_capsule(s, quiet(tmpdir("scene_" + entry.path().stem().string())));
     CHECK(double(r["t"]) == doctest::Approx(0.06));
