@@ -8,7 +8,7 @@
 //   capsflow bench shear --t-end 10 --set flow.n=64 --set capsule.refine=3 --json
 //   capsflow bench shear --accuracy 1e-3 --tolerance 1e-3 --no-dt-search
 //   capsflow bench shear --split --threads 1,2 --repeats 3 --t-end 10 --set flow.n=64 --set capsule.refine=3
-// Every run reports its wall-time split (fluid, spread_interp, shell, diagnostics, io, other);
+// Every run reports its wall-time split (fluid, spread_interp, shell, contact, diagnostics, io, other);
 // --split runs only the scene's own configuration, threads interleaved, and prints the medians.
 #include <cmath>
 #include <iomanip>
@@ -199,7 +199,7 @@ void cost_table(const Args& a, const coupling::Scene& base, nlohmann::json& out)
 // machine is shared: compare within one run); medians of the wall time and of each phase.
 void split_table(const Args& a, const coupling::Scene& base, nlohmann::json& out) {
   const std::vector<int> threads = a.threads.empty() ? std::vector<int>{fluid::threads()} : a.threads;
-  const std::vector<std::string> cols = {"wall", "fluid", "spread_interp", "shell", "diagnostics", "io", "other"};
+  const std::vector<std::string> cols = {"wall", "fluid", "spread_interp", "shell", "contact", "diagnostics", "io", "other"};
   std::vector<std::vector<std::vector<double>>> v(threads.size(), std::vector<std::vector<double>>(cols.size()));
   std::vector<nlohmann::json> last(threads.size());
   for (int rep = 0; rep < a.repeats; ++rep)

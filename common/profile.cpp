@@ -15,7 +15,7 @@ long long now_ns() {
 }  // namespace
 
 const char* name(int phase) {
-  static const char* const names[kPhases] = {"fluid", "spread_interp", "shell", "diagnostics", "io"};
+  static const char* const names[kPhases] = {"fluid", "spread_interp", "shell", "contact", "diagnostics", "io"};
   return phase >= 0 && phase < kPhases ? names[phase] : "?";
 }
 

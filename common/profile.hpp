@@ -1,12 +1,12 @@
 #pragma once
-// Wall time per phase of a run — fluid solve, spreading/interpolation, shell force, diagnostics,
+// Wall time per phase of a run — fluid solve, spreading/interpolation, shell force, contact, diagnostics,
 // file output — accumulated by scoped timers placed in those kernels (`capsflow bench shear`
 // reports the split). Only the outermost scope of a phase on a thread counts, so a solve inside
 // a solve is not counted twice. Cost: two clock reads per scope.
 namespace capsflow::profile {
 
-enum Phase { kFluid, kSpread, kShell, kDiagnostics, kIO, kPhases };
-const char* name(int phase);  // "fluid", "spread_interp", "shell", "diagnostics", "io"
+enum Phase { kFluid, kSpread, kShell, kContact, kDiagnostics, kIO, kPhases };
+const char* name(int phase);  // "fluid", "spread_interp", "shell", "contact", "diagnostics", "io"
 
 struct Totals {
   double seconds[kPhases] = {};

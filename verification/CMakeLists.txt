@@ -41,3 +41,14 @@ if(CAPSFLOW_BUILD_TESTS AND CAPSFLOW_BUILD_APPS)
                    bash -c "rm -rf \"$PAPER_OUT\" && bash ${CMAKE_CURRENT_SOURCE_DIR}/paper/run_all.sh --quick")
   set_tests_properties(verification_paper_quick PROPERTIES LABELS verification TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
+
+# Many bodies at CI size (verification/many_bodies: the channel to t = 20 on two grids, suspensions
+# at four fractions to t = 2): migration towards the centreline at about Faxen's speed, viscosity
+# rising with the fraction, no contact lost.
+if(CAPSFLOW_BUILD_TESTS AND CAPSFLOW_BUILD_APPS)
+  add_test(NAME verification_many_bodies_quick
+           COMMAND ${CMAKE_COMMAND} -E env CF=$<TARGET_FILE:capsflow> VERIFICATION_OUT=${CMAKE_CURRENT_BINARY_DIR}/many-bodies-quick
+                   QUICK=1 CHECK=1 RERUN=1
+                   bash -c "bash ${CMAKE_CURRENT_SOURCE_DIR}/many_bodies/run_channel.sh && bash ${CMAKE_CURRENT_SOURCE_DIR}/many_bodies/run_suspension.sh")
+  set_tests_properties(verification_many_bodies_quick PROPERTIES LABELS verification TIMEOUT 900 RUN_SERIAL TRUE)
+endif()

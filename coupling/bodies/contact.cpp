@@ -1,5 +1,7 @@
 #include "coupling/bodies/contact.hpp"
 
+#include "common/profile.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
@@ -61,6 +63,7 @@ void Contact::pairs(const Points& X, double radius, F&& f) const {
 }
 
 bool Contact::add_forces(const Points& X, Points& F) const {
+  const profile::Scope prof(profile::kContact);
   if (!(s_.range > 0)) return false;
   const double delta = s_.range, F0 = s_.strength;
   const auto law = [&](double d) { const double q = delta / d - 1; return F0 * q * q; };
@@ -85,6 +88,7 @@ bool Contact::add_forces(const Points& X, Points& F) const {
 }
 
 Contact::Gaps Contact::gaps(const Points& X, double cap) const {
+  const profile::Scope prof(profile::kContact);
   const int n = static_cast<int>(offsets_.size()) - 1;
   Gaps g{std::vector<double>(std::size_t(n), cap), std::vector<double>(std::size_t(n), 1e300)};
   if (n > 1)

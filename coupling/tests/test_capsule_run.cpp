@@ -557,6 +557,20 @@ TEST_CASE("particle stress: a stiff capsule's intrinsic viscosity tends to Einst
   CHECK(std::abs(extrapolated - 2.5) < 0.25);
 }
 
+TEST_CASE("periodic seams: a body straddling x = 0 moves as the same body in the middle of the box") {
+  // a shift by a whole number of cells (5 = 8 cells of 0.625) leaves the discrete problem unchanged
+  Scene s = tiny("rk2");
+  s.body().center = Vec3{5, 5, 0};
+  const nlohmann::json mid = run_capsule(s, quiet(tmpdir("seam_mid")));
+  s.body().center = Vec3{0, 5, 0};  // half the capsule at x < 0 (unwrapped), its kernel wraps to x ~ 10
+  const nlohmann::json seam = run_capsule(s, quiet(tmpdir("seam_edge")));
+  const double Dm = mid["final"]["D_xz"], Ds = seam["final"]["D_xz"];
+  const double dx = double(seam["bodies"][0]["final"]["centroid"][0]) - double(mid["bodies"][0]["final"]["centroid"][0]);
+  MESSAGE("D: middle " << Dm << ", across the seam " << Ds << "; centroid x difference " << dx);
+  CHECK(std::abs(Dm - Ds) < 1e-10);
+  CHECK(dx == doctest::Approx(-5.0).epsilon(1e-10));
+}
+
 TEST_CASE("grids of any shape: a longer periodic box and more cells change D only by the images' effect") {
   Scene s = tiny("rk2");
   const nlohmann::json cube = run_capsule(s, quiet(tmpdir("grid_cube")));

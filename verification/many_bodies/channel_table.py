@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+"""The channel runs of run_channel.sh: the lateral position z(t) and the migration speed, the speed
+along the channel against Faxen's law for a rigid sphere, the steady D, per grid; the differences
+between grids. Writes channel.csv, channel.json, channel.png in the run folder and, with --results,
+a copy in verification/results/many_bodies/.
+
+    /usr/bin/python3 verification/many_bodies/channel_table.py out/verification/many_bodies/channel 100
+"""
+import csv, json, os, shutil, sys
+
+import numpy as np
+
+H, U_MAX, A = 10.0, 2.5, 1.0
+
+
+def read(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) for r in rows]) for k in ("t", "D_xz", "centroid_x", "centroid_z")}
+
+
+def faxen(z):
+    """Speed of a force-free rigid sphere in u = u_max (1 - (2z/H)^2), no walls: u(z) + a^2/6 lap u."""
+    return U_MAX * (1 - (2 * z / H) ** 2) - A * A / 6 * 8 * U_MAX / H ** 2
+
+
+def summarise(ts):
+    t, x, z, D = ts["t"], ts["centroid_x"], ts["centroid_z"], ts["D_xz"]
+    late = t >= 0.8 * t[-1]
+    ux = np.polyfit(t[late], x[late], 1)[0]        # speed along the channel, last fifth
+    uz = np.polyfit(t[late], z[late], 1)[0]        # migration speed, last fifth
+    zl = z[late].mean()
+    return {"t_end": float(t[-1]), "z_end": float(z[-1]), "dz": float(z[-1] - z[0]), "u_x": float(ux),
+            "u_z": float(uz), "z_mean_late": float(zl), "faxen_u_x": float(faxen(zl)),
+            "u_x_over_faxen": float(ux / faxen(zl)), "D_end": float(D[-1])}
+
+
+def main():
+    out, T = sys.argv[1], sys.argv[2]
+    runs = sorted(d for d in os.listdir(out) if d.endswith("_t" + T) and os.path.isfile(os.path.join(out, d, "summary.json")))
+    rows, series = [], {}
+    for d in runs:
+        n, r = d.split("_")[0][1:], d.split("_")[1][1:]
+        ts = read(os.path.join(out, d, "timeseries.csv"))
+        s = summarise(ts)
+        s.update({"grid": int(n), "refine": int(r), "wall_s": json.load(open(os.path.join(out, d, "summary.json")))["cost"]["wall_seconds"]})
+        rows.append(s)
+        series[d] = ts
+    print(f"capsule released at z = 2 in the channel H = 10, u_max = 2.5, G = 0.1 (Ca = mu u_max / Gs = 0.75), t = 0..{T}")
+    print(f"{'grid':>6} {'nodes':>6} {'z(t_end)':>9} {'dz':>8} {'u_z':>10} {'u_x':>8} {'Faxen':>8} {'ratio':>7} {'D':>7} {'wall s':>7}")
+    nodes = {2: 642, 3: 2562, 4: 10242}
+    for s in rows:
+        print(f"{s['grid']:>6} {nodes.get(s['refine'], 0):>6} {s['z_end']:9.4f} {s['dz']:8.4f} {s['u_z']:10.2e} {s['u_x']:8.4f} "
+              f"{s['faxen_u_x']:8.4f} {s['u_x_over_faxen']:7.4f} {s['D_end']:7.4f} {s['wall_s']:7.1f}")
+    if len(rows) >= 2:
+        a, b = rows[-2], rows[-1]
+        print(f"finest two grids differ by: dz {abs(a['dz'] - b['dz']):.2e} ({abs(a['dz'] - b['dz']) / abs(b['dz']) * 100:.1f} %), "
+              f"u_x {abs(a['u_x'] - b['u_x']):.2e}, D {abs(a['D_end'] - b['D_end']):.2e}")
+    with open(os.path.join(out, "channel.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+    json.dump({"case": "channel_offcentre", "t_end": float(T), "runs": rows}, open(os.path.join(out, "channel.json"), "w"), indent=1)
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    for d, ts in series.items():
+        ax[0].plot(ts["t"], ts["centroid_z"], label=d)
+        ax[1].plot(ts["t"], ts["D_xz"], label=d)
+    ax[0].set_xlabel("t (1 / wall shear rate)"), ax[0].set_ylabel("z of the centroid (a)"), ax[0].legend()
+    ax[1].set_xlabel("t"), ax[1].set_ylabel("D_xz")
+    ax[0].set_title("lateral migration towards the centreline")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "channel.png"), dpi=110)
+    if "--check" in sys.argv:  # (ctest, reduced runs): migration towards the centreline, the speed near Faxen's
+        bad = [s for s in rows if not (s["dz"] < 0 and abs(s["u_x_over_faxen"] - 1) < 0.03)]
+        print("check:", "ok" if not bad else f"FAILED for {bad}")
+        if bad:
+            sys.exit(1)
+    if "--results" in sys.argv:
+        dest = os.path.join(os.path.dirname(__file__), "..", "results", "many_bodies")
+        os.makedirs(dest, exist_ok=True)
+        for f in ("channel.csv", "channel.json", "channel.png"):
+            shutil.copy(os.path.join(out, f), dest)
+
+
+if __name__ == "__main__":
+    main()
