@@ -1,11 +1,11 @@
 #include "coupling/run/run_directory.hpp"
 
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
-#include <ctime>
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -95,7 +95,10 @@ RunDirLock::RunDirLock(const std::string& dir) {
                 (holder.empty() ? std::string("process unknown") : holder) + "): wait for it, or use another --out");
   }
   std::ostringstream who;
-  who << "process " << ::getpid() << ", started " << std::time(nullptr) << " (seconds since 1970)";
+  const std::time_t now = std::time(nullptr);
+  char when[32];
+  std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
+  who << "process " << ::getpid() << ", started " << when;
   const std::string w = who.str() + "\n";
   if (::ftruncate(fd_, 0) != 0 || ::write(fd_, w.data(), w.size()) != static_cast<ssize_t>(w.size()))
     std::cerr << "capsflow: note: cannot record the holder in " << path << "\n";

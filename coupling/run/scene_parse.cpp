@@ -79,6 +79,7 @@ std::string suggestion(const std::string& section, const std::string& name) {
       for (const shell::LawParameter& p : l.params) {
         known.emplace_back("law." + p.key, "law." + p.key);
         known.emplace_back(p.key, "law." + p.key);
+        if (!p.alias.empty()) known.emplace_back(p.alias, "law." + p.key), known.emplace_back("law." + p.alias, "law." + p.key);
       }
   std::string best;
   std::size_t bd = 1000;

@@ -161,10 +161,14 @@ std::vector<std::string> ignored_keys(const Scene& s) {
     const shell::LawInfo info = shell::law_info(law.name);
     for (const auto& [p, v] : law.params) {
       bool has = false;
-      for (const shell::LawParameter& q : info.params) has = has || q.key == p;
+      std::string hint;
+      for (const shell::LawParameter& q : info.params) {
+        has = has || q.key == p;
+        if (q.alias == p) hint = " (did you mean " + q.key + ", " + q.doc.substr(0, q.doc.find(':')) + "?)";
+      }
       if (!has)
         out.push_back(schema::where(s, schema::display(*schema::find("shell", "law"), b, n) + "." + p) +
-                      " has no effect: the " + law.name + " law has no parameter " + p);
+                      " has no effect: the " + law.name + " law has no parameter " + p + hint);
     }
   }
   return out;

@@ -187,8 +187,12 @@ TEST_CASE("keys without effect are named, unknown keys suggest the nearest, grid
   CHECK(w[0].find("w.toml:5: time.newton_tol has no effect: it is used when time.integrator is implicit") != std::string::npos);
   CHECK(w[1].find("w.toml:2: shell.law.c11 has no effect: the neo-hookean law has no parameter c11") != std::string::npos);
   CHECK(ignored_keys(Scene{}).empty());  // defaults never warn
-  CHECK_THROWS_WITH_AS(parse_scene("[shell]\nC = 3\n", "u.toml"), doctest::Contains("u.toml:2: shell.C: unknown key (did you mean shell.G?)"),
-                       Error);
+  CHECK_THROWS_WITH_AS(parse_scene("[shell]\nC = 3\n", "u.toml"),
+                       doctest::Contains("u.toml:2: shell.C: unknown key (did you mean shell.law.c11?)"), Error);  // Skalak's C
+  const Scene k = parse_scene("[shell]\nlaw = { name = \"skalak\", C = 10 }\n", "k.toml");
+  REQUIRE(ignored_keys(k).size() == 1);
+  CHECK(ignored_keys(k)[0].find("the skalak law has no parameter C (did you mean c11, Skalak's C?)") != std::string::npos);
+  CHECK_THROWS_WITH_AS(parse_scene("[shell]\nGG = 3\n", "u.toml"), doctest::Contains("(did you mean shell.G?)"), Error);
   CHECK_THROWS_WITH_AS(parse_scene("[time]\ntend = 3\n", "u.toml"), doctest::Contains("(did you mean time.t_end?)"), Error);
   Scene g;
   CHECK_THROWS_WITH_AS(apply_overrides(g, {"flow.n=47"}), doctest::Contains("--set flow.n: must be even, got 47"), Error);

@@ -29,6 +29,7 @@ struct LawParameter {
   double lo = 0, hi = 1e300;   // allowed: lo <= value <= hi (lo_open: lo < value)
   bool lo_open = false;
   std::string doc;
+  std::string alias;  // another name users give it (Skalak's C for c11): suggested for it
 };
 
 struct LawInfo {

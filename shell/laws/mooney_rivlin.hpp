@@ -12,7 +12,7 @@ struct MooneyRivlin {
     return {"mooney-rivlin",
             "W = c1 (I1 - 3) + c2 (I2 - 3), eq. (22), with E = 6 (c1 + c2); Gs = E h / 3",
             1.0 / 3,
-            {{"c2_ratio", 0.0, 0.0, 1e6, false, "c2 / c1 (the paper's Fig. 1: 0.5)"}}};
+            {{"c2_ratio", 0.0, 0.0, 1e6, false, "c2 / c1 (the paper's Fig. 1: 0.5)", ""}}};
   }
   static MooneyRivlin make(double E, const LawParams& p) {
     const double r = law_param(info(), p, "c2_ratio");

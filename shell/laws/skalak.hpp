@@ -13,7 +13,7 @@ struct Skalak {
     return {"skalak",
             "W = (E/4)(I1^2/2 + I1 - I2) + (c11 E/8) I2^2, eqs. (35)-(37); Gs = E h / 2",
             0.5,
-            {{"c11", 1.0, 0.0, 1e6, true, "Skalak's C: area dilation against shear (the paper's c11)"}}};
+            {{"c11", 1.0, 0.0, 1e6, true, "Skalak's C: area dilation against shear (the paper's c11)", "C"}}};
   }
   static Skalak make(double E, const LawParams& p) { return {E, law_param(info(), p, "c11")}; }
   std::string name() const { return "skalak"; }

@@ -15,7 +15,7 @@ struct Yeoh {
             1.0 / 3,
             {{"c3_ratio", 0.1, 0.0, 1e6, false,
               "c3 / c1 (0.1: within 0.3% of neo-Hookean to 10% equibiaxial stretch, 1.9x its tension "
-              "at 50%; above 0.0054 the inflation pressure (70) has no maximum)"}}};
+              "at 50%; above 0.0054 the inflation pressure (70) has no maximum)", ""}}};
   }
   static Yeoh make(double E, const LawParams& p) {
     const double c1 = E / 6.0;
