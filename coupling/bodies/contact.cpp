@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <utility>
 
 namespace capsflow::coupling {
 
@@ -24,9 +24,56 @@ std::vector<int> neighbours(int a, int n) {
 }
 }  // namespace
 
+// The markers that may be within `radius` of another body: those inside another body's bounding box
+// and bounding sphere grown by radius (minimum image in x and y). Bodies apart cost one pass over their markers.
+std::vector<Eigen::Index> Contact::candidates(const Points& X, double radius) const {
+  const int n = static_cast<int>(offsets_.size()) - 1;
+  std::vector<Eigen::Vector3d> lo(static_cast<std::size_t>(n)), hi(static_cast<std::size_t>(n));
+  std::vector<double> R(static_cast<std::size_t>(n));
+  for (int b = 0; b < n; ++b) {
+    const auto B = X.middleRows(offsets_[std::size_t(b)], offsets_[std::size_t(b) + 1] - offsets_[std::size_t(b)]);
+    lo[std::size_t(b)] = B.colwise().minCoeff().transpose();
+    hi[std::size_t(b)] = B.colwise().maxCoeff().transpose();
+    const Eigen::RowVector3d m = 0.5 * (lo[std::size_t(b)] + hi[std::size_t(b)]).transpose();
+    R[std::size_t(b)] = (B.rowwise() - m).rowwise().norm().maxCoeff();  // the bounding sphere about the box's centre
+  }
+  const double L[3] = {s_.lx, s_.ly, 0};
+  // x within `grow` of body c's box (grown by `box_grow` per axis) and of its sphere (grown by `sphere_grow`)
+  const auto near = [&](const Eigen::Vector3d& x, int c, const Eigen::Vector3d& box_grow, double sphere_grow) {
+    double r2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double m = 0.5 * (lo[std::size_t(c)][k] + hi[std::size_t(c)][k]), h = 0.5 * (hi[std::size_t(c)][k] - lo[std::size_t(c)][k]);
+      const double d = L[k] > 0 ? wrap(x[k] - m, L[k]) : x[k] - m;
+      if (std::abs(d) > h + box_grow[k]) return false;
+      r2 += d * d;
+    }
+    return r2 <= (R[std::size_t(c)] + sphere_grow) * (R[std::size_t(c)] + sphere_grow);
+  };
+  const Eigen::Vector3d grow = Eigen::Vector3d::Constant(radius);
+  std::vector<Eigen::Index> out;
+  for (int b = 0; b < n; ++b) {
+    std::vector<int> close;  // bodies whose grown boxes meet b's
+    const Eigen::Vector3d mb = 0.5 * (lo[std::size_t(b)] + hi[std::size_t(b)]), hb = 0.5 * (hi[std::size_t(b)] - lo[std::size_t(b)]);
+    for (int c = 0; c < n; ++c)
+      if (c != b && near(mb, c, hb + grow, R[std::size_t(b)] + radius)) close.push_back(c);
+    if (close.empty()) continue;
+    for (Eigen::Index i = offsets_[std::size_t(b)]; i < offsets_[std::size_t(b) + 1]; ++i) {
+      const Eigen::Vector3d x = X.row(i).transpose();
+      for (const int c : close)
+        if (near(x, c, grow, radius)) {
+          out.push_back(i);
+          break;
+        }
+    }
+  }
+  return out;
+}
+
 template <class F>
 void Contact::pairs(const Points& X, double radius, F&& f) const {
-  // cells of side >= radius, periodic in x and y; a marker's neighbours are in its 27 cells
+  // the candidates in cells of side >= radius, periodic in x and y; a marker's neighbours are in its 27 cells
+  const std::vector<Eigen::Index> cand = candidates(X, radius);
+  if (cand.empty()) return;
   const int cx = std::max(1, int(std::floor(s_.lx / radius))), cy = std::max(1, int(std::floor(s_.ly / radius)));
   const double hx = s_.lx / cx, hy = s_.ly / cy;
   auto cell = [&](Eigen::Index i, int& a, int& b, long& c) {
@@ -34,16 +81,18 @@ void Contact::pairs(const Points& X, double radius, F&& f) const {
     b = ((int(std::floor(X(i, 1) / hy)) % cy) + cy) % cy;
     c = long(std::floor(X(i, 2) / radius));
   };
-  std::unordered_map<long long, std::vector<Eigen::Index>> cells;
   const auto key = [&](int a, int b, long c) { return (static_cast<long long>(c) * cy + b) * cx + a; };
-  for (Eigen::Index i = 0; i < X.rows(); ++i) {
+  std::vector<std::pair<long long, Eigen::Index>> cells;  // (cell, marker), sorted: a cell's markers in a run
+  cells.reserve(cand.size());
+  for (const Eigen::Index i : cand) {
     int a, b;
     long c;
     cell(i, a, b, c);
-    cells[key(a, b, c)].push_back(i);
+    cells.emplace_back(key(a, b, c), i);
   }
+  std::sort(cells.begin(), cells.end());
   const double r2 = radius * radius;
-  for (Eigen::Index i = 0; i < X.rows(); ++i) {
+  for (const Eigen::Index i : cand) {
     int a, b;
     long c;
     cell(i, a, b, c);
@@ -51,9 +100,10 @@ void Contact::pairs(const Points& X, double radius, F&& f) const {
     for (const int na : neighbours(a, cx))
       for (const int nb : neighbours(b, cy))
         for (int dc = -1; dc <= 1; ++dc) {
-          const auto it = cells.find(key(na, nb, c + dc));
-          if (it == cells.end()) continue;
-          for (const Eigen::Index j : it->second) {
+          const long long k = key(na, nb, c + dc);
+          auto it = std::lower_bound(cells.begin(), cells.end(), std::pair<long long, Eigen::Index>(k, -1));
+          for (; it != cells.end() && it->first == k; ++it) {
+            const Eigen::Index j = it->second;
             if (j <= i || body_of(j) == bi) continue;
             const Eigen::Vector3d r(wrap(X(i, 0) - X(j, 0), s_.lx), wrap(X(i, 1) - X(j, 1), s_.ly), X(i, 2) - X(j, 2));
             if (r.squaredNorm() < r2) f(i, j, r);

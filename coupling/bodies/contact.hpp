@@ -7,7 +7,8 @@
 // flow.contact_range x the grid spacing, F0 = flow.contact_strength x mu gammadot a^2 (the viscous
 // force on a patch of a^2: what pushes two membranes together in shear). Distances are periodic in x
 // and y (minimum image). The walls: the same law in the distance to the band |z| <= lz/2 - r hz that
-// the transfer kernel must stay in (r its reach). Neighbours by a cell list: O(markers).
+// the transfer kernel must stay in (r its reach). Neighbours by a cell list of the markers inside
+// another body's bounding box grown by the range (bodies apart cost one pass over their markers).
 #include <vector>
 
 #include "meshes/surface_mesh.hpp"
@@ -44,6 +45,7 @@ private:
   // minimum image).
   template <class F>
   void pairs(const Points& X, double radius, F&& f) const;
+  std::vector<Eigen::Index> candidates(const Points& X, double radius) const;
   ContactSettings s_;
   std::vector<Eigen::Index> offsets_;
 };

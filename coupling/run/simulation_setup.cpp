@@ -22,8 +22,19 @@ Simulation::Parts::Parts(const Scene& s, const RunOptions& o, PhysicsFactory mak
     for (const std::string& w : warnings) std::cerr << "capsflow: warning: " << w << "\n";
   if (opt.strict && !warnings.empty()) throw Error(warnings.front() + " (--strict)");
   if (opt.resume && opt.overwrite) throw Error("--resume and --overwrite exclude each other");
+  const bool existed = std::filesystem::exists(dir);
   lock = claim_run_dir(dir, opt.resume ? RunDirMode::Resume : opt.overwrite ? RunDirMode::Overwrite : RunDirMode::New);
-  build(make_physics ? make_physics : PhysicsFactory(make_ib_physics));
+  try {
+    build(make_physics ? make_physics : PhysicsFactory(make_ib_physics));
+  } catch (...) {  // refused before anything was written: no lock file, no new empty directory left behind
+    lock.reset();
+    if (run_files(dir).empty()) {
+      std::error_code ec;
+      std::filesystem::remove(dir + "/.capsflow.lock", ec);
+      if (!existed && std::filesystem::is_empty(dir, ec)) std::filesystem::remove(dir, ec);
+    }
+    throw;
+  }
 }
 
 void Simulation::Parts::build(const PhysicsFactory& make_physics) {

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <random>
 
 #include "coupling/bodies/contact.hpp"
 
@@ -58,4 +59,36 @@ TEST_CASE("contact: periodic images in x and y, the walls' band, nothing beyond 
   FW.setZero();
   CHECK_FALSE(one.add_forces(W, FW));
   CHECK(FW.norm() == 0.0);
+}
+
+TEST_CASE("contact: the cell list of candidates finds every pair a brute-force sum finds, across the seams") {
+  // four clusters of 60 markers, two of them straddling the seam x = 0 = 10, one far from the rest
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-0.6, 0.6);
+  const double cx[4] = {0.2, 9.6, 5.0, 5.0}, cz[4] = {0.0, 0.3, 0.0, -3.5};
+  Points X(240, 3);
+  for (int b = 0; b < 4; ++b)
+    for (int m = 0; m < 60; ++m) X.row(60 * b + m) << cx[b] + u(rng), 5 + u(rng), cz[b] + u(rng);
+  ContactSettings st = settings();
+  st.walls = false;
+  const Contact c(st, {0, 60, 120, 180, 240});
+  Points F = Points::Zero(240, 3), G = Points::Zero(240, 3);
+  c.add_forces(X, F);
+  int pairs = 0;
+  for (int i = 0; i < 240; ++i)
+    for (int j = i + 1; j < 240; ++j) {
+      if (i / 60 == j / 60) continue;
+      Eigen::Vector3d r = (X.row(i) - X.row(j)).transpose();
+      r.x() -= 10 * std::round(r.x() / 10);
+      const double d = r.norm();
+      if (d >= 0.3) continue;
+      ++pairs;
+      const Eigen::RowVector3d f = (2.0 * std::pow(0.3 / d - 1, 2) / d) * r.transpose();
+      G.row(i) += f;
+      G.row(j) -= f;
+    }
+  MESSAGE(pairs << " pairs in range");
+  CHECK(pairs > 10);
+  CHECK((F - G).cwiseAbs().maxCoeff() < 1e-12 * (1 + G.cwiseAbs().maxCoeff()));
+  CHECK(F.middleRows(180, 60).cwiseAbs().maxCoeff() == 0.0);  // the far cluster
 }

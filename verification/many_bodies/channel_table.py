@@ -30,7 +30,8 @@ def summarise(ts):
     ux = np.polyfit(t[late], x[late], 1)[0]        # speed along the channel, last fifth
     uz = np.polyfit(t[late], z[late], 1)[0]        # migration speed, last fifth
     zl = z[late].mean()
-    return {"t_end": float(t[-1]), "z_end": float(z[-1]), "dz": float(z[-1] - z[0]), "u_x": float(ux),
+    z100 = float(np.interp(100.0, t, z)) if t[-1] >= 100 else float("nan")
+    return {"t_end": float(t[-1]), "z_100": z100, "z_end": float(z[-1]), "dz": float(z[-1] - z[0]), "u_x": float(ux),
             "u_z": float(uz), "z_mean_late": float(zl), "faxen_u_x": float(faxen(zl)),
             "u_x_over_faxen": float(ux / faxen(zl)), "D_end": float(D[-1])}
 
@@ -46,16 +47,17 @@ def main():
         s.update({"grid": int(n), "refine": int(r), "wall_s": json.load(open(os.path.join(out, d, "summary.json")))["cost"]["wall_seconds"]})
         rows.append(s)
         series[d] = ts
+    rows.sort(key=lambda s: (s["refine"], s["grid"]))
     print(f"capsule released at z = 2 in the channel H = 10, u_max = 2.5, G = 0.1 (Ca = mu u_max / Gs = 0.75), t = 0..{T}")
-    print(f"{'grid':>6} {'nodes':>6} {'z(t_end)':>9} {'dz':>8} {'u_z':>10} {'u_x':>8} {'Faxen':>8} {'ratio':>7} {'D':>7} {'wall s':>7}")
+    print(f"{'grid':>6} {'nodes':>6} {'z(100)':>8} {'z(t_end)':>9} {'dz':>8} {'u_z':>10} {'u_x':>8} {'Faxen':>8} {'ratio':>7} {'D':>7} {'wall s':>7}")
     nodes = {2: 642, 3: 2562, 4: 10242}
     for s in rows:
-        print(f"{s['grid']:>6} {nodes.get(s['refine'], 0):>6} {s['z_end']:9.4f} {s['dz']:8.4f} {s['u_z']:10.2e} {s['u_x']:8.4f} "
+        print(f"{s['grid']:>6} {nodes.get(s['refine'], 0):>6} {s['z_100']:8.4f} {s['z_end']:9.4f} {s['dz']:8.4f} {s['u_z']:10.2e} {s['u_x']:8.4f} "
               f"{s['faxen_u_x']:8.4f} {s['u_x_over_faxen']:7.4f} {s['D_end']:7.4f} {s['wall_s']:7.1f}")
-    if len(rows) >= 2:
-        a, b = rows[-2], rows[-1]
-        print(f"finest two grids differ by: dz {abs(a['dz'] - b['dz']):.2e} ({abs(a['dz'] - b['dz']) / abs(b['dz']) * 100:.1f} %), "
-              f"u_x {abs(a['u_x'] - b['u_x']):.2e}, D {abs(a['D_end'] - b['D_end']):.2e}")
+    for a, b in zip(rows, rows[1:]):  # successive grids on one mesh
+        if a["refine"] == b["refine"]:
+            print(f"{a['grid']}^3 -> {b['grid']}^3 ({nodes.get(b['refine'], 0)} nodes): z(100) {b['z_100'] - a['z_100']:+.4f}, z(t_end) {b['z_end'] - a['z_end']:+.4f}, "
+                  f"u_x {b['u_x'] - a['u_x']:+.4f}, D {b['D_end'] - a['D_end']:+.4f}")
     with open(os.path.join(out, "channel.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()

@@ -3,7 +3,7 @@
 # u_max = 2.5, G = 0.1, released at z = 2) on four grids (2562 nodes) and a finer mesh to t = 300: its lateral migration,
 # its speed along the channel and its shape. Then channel_table.py.
 #
-#   bash verification/many_bodies/run_channel.sh      # 32^3 ... 128^3 with 2562 nodes, 64^3 and 128^3 with 10242; ~25 min
+#   bash verification/many_bodies/run_channel.sh      # 32^3 ... 128^3 with 2562 nodes, 64^3 ... 128^3 with 10242; ~30 min
 #   QUICK=1 bash verification/many_bodies/run_channel.sh   # t = 20, two grids (~1 min)
 # Runs in out/verification/many_bodies/channel/ ($VERIFICATION_OUT replaces out/verification).
 set -euo pipefail
@@ -12,7 +12,7 @@ root=$(cd "$here/../.." && pwd)
 CF=${CF:-$root/build/apps/capsflow}
 OUT=${VERIFICATION_OUT:-$root/out/verification}/many_bodies/channel
 T=${T:-300}
-grids=("32 3" "48 3" "64 3" "96 3" "128 3" "64 4" "128 4")
+grids=("32 3" "48 3" "64 3" "96 3" "128 3" "64 4" "96 4" "128 4")
 if [[ -n "${QUICK:-}" ]]; then T=20; grids=("32 2" "48 3"); fi
 mkdir -p "$OUT"
 for g in "${grids[@]}"; do

@@ -22,7 +22,7 @@ for N in $COUNTS; do
   phi=$(/usr/bin/python3 -c "print($N * $vb / 16**3)")
   "$CF" suspension "$base" --phi "$phi" --seed 3 "${grid[@]}" --out "$scene"
   [[ -f "$OUT/bench$N.json" && -z "${RERUN:-}" ]] && { echo "have $OUT/bench$N.json"; continue; }
-  nice -n 10 "$CF" bench shear --scene "$scene" "${fixed[@]}" --split --threads 1,2 --repeats 3 --t-end 0.4 \
+  nice -n 10 "$CF" bench shear --scene "$scene" "${fixed[@]}" --split --threads "${THREADS_LIST:-1,2}" --repeats 3 --t-end 0.4 \
     --out "$OUT/scratch$N" --json > "$OUT/bench$N.json.tmp" && mv "$OUT/bench$N.json.tmp" "$OUT/bench$N.json"
   OMP_NUM_THREADS=1 nice -n 10 /usr/bin/time -f "%M" -o "$OUT/rss$N.txt" "$CF" shear "$scene" "${fixed[@]}" \
     --set time.t_end=0.4 --threads 1 --out "$OUT/mem$N" --overwrite --quiet --no-plot > /dev/null

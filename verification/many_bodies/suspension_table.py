@@ -46,7 +46,8 @@ def main():
         phi = m["volume_fraction"]
         dilute = 1 + single[n]["intrinsic_viscosity"] * phi if n in single else float("nan")
         rss = open(os.path.join(out, d + ".rss")).read().split()[-1] if os.path.isfile(os.path.join(out, d + ".rss")) else "nan"
-        rows.append({"phi": phi, "seed": seed, "grid": n, "bodies": len(s["bodies"]), "t_end": t_end,
+        folded = sum(1 for b in s["bodies"] if any(f.get("check") == "inverted_elements" for f in b["checks"].get("failed", [])))
+        rows.append({"phi": phi, "seed": seed, "grid": n, "bodies": len(s["bodies"]), "folded_bodies": folded, "t_end": t_end,
                      "effective_viscosity": m["effective_viscosity"], "dilute_limit": dilute,
                      "excess_over_dilute": m["effective_viscosity"] - dilute, "N1": m["N1"], "N2": m["N2"],
                      "min_gap": min_gap(os.path.join(out, d, "timeseries.csv")), "status": s["status"],
@@ -55,15 +56,24 @@ def main():
     print("single capsule (G = 0.1, 642 nodes), means over the second half:")
     for n, v in single.items():
         print(f"  {n}^3: [eta] = {v['intrinsic_viscosity']:.4f}, N1/phi = {v['N1_per_phi']:.4f}, N2/phi = {v['N2_per_phi']:.4f}")
-    print(f"{'grid':>5} {'phi':>7} {'seed':>4} {'N':>3} {'mu_eff':>8} {'1+[eta]phi':>10} {'excess':>8} {'N1':>8} {'N2':>8} {'min gap':>8} {'wall s':>7} {'RSS MB':>7}")
+    print(f"{'grid':>5} {'phi':>7} {'seed':>4} {'N':>3} {'mu_eff':>8} {'1+[eta]phi':>10} {'excess':>8} {'N1':>8} {'N2':>8} {'min gap':>8} {'folded':>6} {'wall s':>7} {'RSS MB':>7}")
     for r in rows:
         print(f"{r['grid']:>5} {r['phi']:7.4f} {r['seed']:>4} {r['bodies']:>3} {r['effective_viscosity']:8.4f} {r['dilute_limit']:10.4f} "
-              f"{r['excess_over_dilute']:8.4f} {r['N1']:8.4f} {r['N2']:8.4f} {r['min_gap']:8.4f} {r['wall_s']:7.1f} {r['max_rss_kb'] / 1024:7.1f}")
+              f"{r['excess_over_dilute']:8.4f} {r['N1']:8.4f} {r['N2']:8.4f} {r['min_gap']:8.4f} {r['folded_bodies']:>6} {r['wall_s']:7.1f} {r['max_rss_kb'] / 1024:7.1f}")
+    fit = {}
+    r32 = [r for r in rows if r["grid"] == 32]
+    if len(r32) >= 3:  # the excess over the dilute limit as k phi^2 (least squares), with its standard error
+        p2 = np.array([r["phi"] ** 2 for r in r32])
+        e = np.array([r["excess_over_dilute"] for r in r32])
+        k = float(p2 @ e / (p2 @ p2))
+        se = float(np.sqrt(np.sum((e - k * p2) ** 2) / (len(e) - 1) / (p2 @ p2)))
+        fit = {"grid": 32, "k": k, "k_standard_error": se}
+        print(f"32^3: mu_eff - (1 + [eta] phi) = k phi^2 with k = {k:.2f} +- {se:.2f} (least squares over {len(e)} runs)")
     with open(os.path.join(out, "suspension.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
         w.writeheader()
         w.writerows(rows)
-    json.dump({"single": {str(k): v for k, v in single.items()}, "runs": rows}, open(os.path.join(out, "suspension.json"), "w"), indent=1)
+    json.dump({"single": {str(k): v for k, v in single.items()}, "excess_fit": fit, "runs": rows}, open(os.path.join(out, "suspension.json"), "w"), indent=1)
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -564,6 +564,43 @@ def _(ctx):
     return expect(rc + rc2 + rc3, err + err2 + err3, 0, r"^$", shape.startswith("mesh file /"), f"shape: {shape[:40]}")
 
 
+def two_bodies(ctx, name, c0, c1, extra=""):
+    d = ctx.dir(name)
+    os.makedirs(d, exist_ok=True)
+    path = os.path.join(d, "two.toml")
+    with open(path, "w") as f:
+        f.write(f"[[capsule]]\nrefine = 1\ncenter = {c0}\n\n[[capsule]]\nrefine = 1\ncenter = {c1}\n{extra}\n"
+                "[flow]\nn = 16\n[time]\nt_end = 0.1\n")
+    return path, os.path.join(d, "R")
+
+
+@case("8a overlapping initial bodies, also across the periodic seam: refused naming both", quick=True)
+def _(ctx):
+    p, r = two_bodies(ctx, "overlap", "[4.0, 5.0, 0.0]", "[5.5, 5.0, 0.0]")
+    rc, _, err = ctx.run(["shear", p, "--out", r, "-q", "--no-plot"])
+    p2, r2 = two_bodies(ctx, "overlap_seam", "[0.3, 5.0, 0.0]", "[9.5, 5.0, 0.0]")
+    rc2, _, err2 = ctx.run(["shear", p2, "--out", r2, "-q", "--no-plot"])
+    ok = re.search(r"capsule\[0\] and capsule\[1\] overlap at the start \(across the periodic boundary\)", err2) is not None
+    return expect(rc, err, 2, r"two\.toml: capsule\[0\] and capsule\[1\] overlap at the start", ok and rc2 == 2 and not os.path.exists(r))
+
+
+@case("8b a body outside the channel, one wider than the box: refused naming it", quick=True)
+def _(ctx):
+    p, r = two_bodies(ctx, "outside", "[5.0, 5.0, 0.0]", "[2.0, 2.0, 4.6]")
+    rc, _, err = ctx.run(["shear", p, "--out", r, "-q", "--no-plot", "--set", 'flow.background="poiseuille"'])
+    d = ctx.dir("wide")
+    rc2, _, err2 = ctx.run(["shear", SPHERE, "--out", d, "--set", "capsule.radius=5.5", "--set", "flow.box=10", "-q", "--no-plot"] + TINY)
+    ok = rc2 == 2 and re.search(r"capsule\[0\] is 11 x 11 across, not less than the periodic box", err2) is not None
+    return expect(rc, err, 2, r"capsule\[1\] reaches z = 5\.6, outside the walls at z = -\+5", ok)
+
+
+@case("8c a suspension denser than random addition reaches: refused with the fraction reached", quick=True)
+def _(ctx):
+    out = os.path.join(ctx.dir("dense"), "s.toml")
+    rc, _, err = ctx.run(["suspension", SPHERE, "--phi", "0.4", "--out", out])
+    return expect(rc, err, 2, r"volume fraction 0\.4 \(\d+ bodies\): random addition placed only \d+", not os.path.exists(out))
+
+
 @case("7 a volume threshold below the run's leak: warned and recorded", quick=True)
 def _(ctx):
     d = ctx.dir("leak")
