@@ -6,9 +6,11 @@ a copy in verification/results/many_bodies/.
 
     /usr/bin/python3 verification/many_bodies/channel_table.py out/verification/many_bodies/channel 100
 """
-import csv, json, os, shutil, sys
+import csv, json, os, sys
 
 import numpy as np
+
+from results_io import copy_results, write_table
 
 H, U_MAX, A = 10.0, 2.5, 1.0
 
@@ -58,11 +60,7 @@ def main():
         if a["refine"] == b["refine"]:
             print(f"{a['grid']}^3 -> {b['grid']}^3 ({nodes.get(b['refine'], 0)} nodes): z(100) {b['z_100'] - a['z_100']:+.4f}, z(t_end) {b['z_end'] - a['z_end']:+.4f}, "
                   f"u_x {b['u_x'] - a['u_x']:+.4f}, D {b['D_end'] - a['D_end']:+.4f}")
-    with open(os.path.join(out, "channel.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
-    json.dump({"case": "channel_offcentre", "t_end": float(T), "runs": rows}, open(os.path.join(out, "channel.json"), "w"), indent=1)
+    write_table(out, "channel", rows, {"case": "channel_offcentre", "t_end": float(T), "runs": rows})
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -81,10 +79,7 @@ def main():
         if bad:
             sys.exit(1)
     if "--results" in sys.argv:
-        dest = os.path.join(os.path.dirname(__file__), "..", "results", "many_bodies")
-        os.makedirs(dest, exist_ok=True)
-        for f in ("channel.csv", "channel.json", "channel.png"):
-            shutil.copy(os.path.join(out, f), dest)
+        copy_results(out, "channel")
 
 
 if __name__ == "__main__":

@@ -6,7 +6,9 @@ cost.json, cost.png in the run folder and, with --results, a copy in verificatio
 
     /usr/bin/python3 verification/many_bodies/cost_table.py out/verification/many_bodies/cost
 """
-import csv, json, os, re, shutil, sys
+import csv, json, os, re, sys
+
+from results_io import copy_results, write_table
 
 PARTS = ["fluid", "spread_interp", "shell", "contact", "diagnostics", "io", "other"]
 
@@ -40,11 +42,7 @@ def main():
         k = b["nodes"] / a["nodes"]
         print(f"{thr} thread(s): from {a['bodies']} to {b['bodies']} bodies (x{k:.0f} nodes): total x{b['ms_per_step'] / a['ms_per_step']:.1f}, "
               + ", ".join(f"{p} x{b[p + '_ms_per_step'] / max(a[p + '_ms_per_step'], 1e-9):.1f}" for p in PARTS))
-    with open(os.path.join(out, "cost.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
-    json.dump({"grid": [48, 48, 48], "box": 16, "runs": rows}, open(os.path.join(out, "cost.json"), "w"), indent=1)
+    write_table(out, "cost", rows, {"grid": [48, 48, 48], "box": 16, "runs": rows})
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -61,10 +59,7 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(out, "cost.png"), dpi=110)
     if "--results" in sys.argv:
-        dest = os.path.join(os.path.dirname(__file__), "..", "results", "many_bodies")
-        os.makedirs(dest, exist_ok=True)
-        for f in ("cost.csv", "cost.json", "cost.png"):
-            shutil.copy(os.path.join(out, f), dest)
+        copy_results(out, "cost")
 
 
 if __name__ == "__main__":

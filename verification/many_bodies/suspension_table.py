@@ -7,9 +7,11 @@ verification/results/many_bodies/.
 
     /usr/bin/python3 verification/many_bodies/suspension_table.py out/verification/many_bodies/suspension
 """
-import csv, json, os, re, shutil, sys
+import csv, json, os, re, sys
 
 import numpy as np
+
+from results_io import copy_results, write_table
 
 
 def late_mean(path, cols):
@@ -69,11 +71,7 @@ def main():
         se = float(np.sqrt(np.sum((e - k * p2) ** 2) / (len(e) - 1) / (p2 @ p2)))
         fit = {"grid": 32, "k": k, "k_standard_error": se}
         print(f"32^3: mu_eff - (1 + [eta] phi) = k phi^2 with k = {k:.2f} +- {se:.2f} (least squares over {len(e)} runs)")
-    with open(os.path.join(out, "suspension.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
-    json.dump({"single": {str(k): v for k, v in single.items()}, "excess_fit": fit, "runs": rows}, open(os.path.join(out, "suspension.json"), "w"), indent=1)
+    write_table(out, "suspension", rows, {"single": {str(k): v for k, v in single.items()}, "excess_fit": fit, "runs": rows})
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -99,10 +97,7 @@ def main():
         if not ok:
             sys.exit(1)
     if "--results" in sys.argv:
-        dest = os.path.join(os.path.dirname(__file__), "..", "results", "many_bodies")
-        os.makedirs(dest, exist_ok=True)
-        for f in ("suspension.csv", "suspension.json", "suspension.png"):
-            shutil.copy(os.path.join(out, f), dest)
+        copy_results(out, "suspension")
 
 
 if __name__ == "__main__":
