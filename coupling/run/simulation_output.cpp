@@ -28,7 +28,7 @@ BodyOutput Simulation::Parts::measure_body(int b, double t, const Points& x, con
   s.max_aspect_ratio = r.quality.max_aspect_ratio;
   s.inverted_elements = r.quality.inverted_elements;
   s.energy = body.structure().last_energy();
-  if (!gaps.bodies.empty()) {  // (capped at 0.5 a: farther bodies are not in contact)
+  if (!gaps.bodies.empty()) {  // (capped: farther bodies are not in contact)
     o.min_gap = s.min_gap = gaps.bodies[std::size_t(b)];
     o.wall_gap = gaps.walls[std::size_t(b)];
   }
@@ -50,7 +50,9 @@ void Simulation::Parts::output(double t, const Points& x, bool snapshot) {
   e.wall = wall0 + wall.seconds();
   e.snapshot = snapshot;
   failed.clear();
-  const Contact::Gaps gaps = bodies->contact() ? bodies->contact()->gaps(x, 0.5) : Contact::Gaps{};
+  // the gaps up to 0.5 a, or 1.5 x the contact range if larger (so that a gap where contact acts is seen)
+  const Contact* ct = bodies->contact();
+  const Contact::Gaps gaps = ct ? ct->gaps(x, std::max(0.5, 1.5 * ct->settings().range)) : Contact::Gaps{};
   for (int b = 0; b < bodies->size(); ++b) {
     try {
       e.bodies.push_back(measure_body(b, t, x, gaps));

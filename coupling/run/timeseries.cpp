@@ -35,7 +35,10 @@ void Timeseries::add(const OutputEvent& e) {
       << (o.failed.empty() ? "ok" : o.failed);
     if (compression_) l << ',' << o.min_tension << ',' << o.compressed;
     if (positions_)
-      l << ',' << r.centroid.x() << ',' << r.centroid.y() << ',' << r.centroid.z() << ',' << o.min_gap << ',' << o.wall_gap;
+    {
+      l << ',' << r.centroid.x() << ',' << r.centroid.y() << ',' << r.centroid.z();
+      for (const double g : {o.min_gap, o.wall_gap}) (g < 1e299 ? l << ',' << g : l << ",nan");  // (nan: not measured)
+    }
     if (stress_) {
       const Eigen::Matrix3d& S = o.stresslet;
       l << ',' << S(0, 0) << ',' << S(1, 1) << ',' << S(2, 2) << ',' << S(0, 1) << ',' << S(0, 2) << ',' << S(1, 2);

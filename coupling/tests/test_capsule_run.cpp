@@ -532,9 +532,10 @@ static double last_value(const std::string& path, const std::string& column) {
   return 0;
 }
 
-TEST_CASE("particle stress: a stiff capsule's intrinsic viscosity tends to Einstein's 5/2 under refinement") {
-  // G = 0.02 (Ca on Gs 0.06): nearly rigid, [mu] = 5/2 - O(Ca^2) (Barthes-Biesel & Chhim 1981);
-  // the regularised force's stresslet converges to it at second order in the grid spacing
+TEST_CASE("particle stress: a stiff capsule's intrinsic viscosity falls towards Einstein's 5/2 under refinement") {
+  // G = 0.02: nearly rigid, [eta] -> 5/2 as G -> 0 (the boundary integrals: 2.49 + O(G^2)); the
+  // regularised force's stresslet lies above it and converges at about first order in the grid
+  // spacing (docs/validation/suspension.md): the gap to 5/2 must shrink at least as h
   double S[2];
   const int n[2] = {32, 48};
   for (int i = 0; i < 2; ++i) {
@@ -551,10 +552,10 @@ TEST_CASE("particle stress: a stiff capsule's intrinsic viscosity tends to Einst
     CHECK(last_value(d + "/suspension.csv", "effective_viscosity") ==
           doctest::Approx(1 + S[i] * last_value(d + "/suspension.csv", "volume_fraction")).epsilon(1e-8));
   }
-  const double r = std::pow(48.0 / 32.0, 2), extrapolated = (r * S[1] - S[0]) / (r - 1);
-  MESSAGE("S_xz / (mu gammadot V): " << S[0] << " (32^3), " << S[1] << " (48^3), extrapolated " << extrapolated);
-  CHECK(S[1] < S[0]);
-  CHECK(std::abs(extrapolated - 2.5) < 0.25);
+  const double ratio = (S[1] - 2.5) / (S[0] - 2.5);
+  MESSAGE("S_xz / (mu gammadot V): " << S[0] << " (32^3), " << S[1] << " (48^3); gap to 5/2 shrinks by " << ratio);
+  CHECK(S[1] > 2.5);
+  CHECK(ratio < 32.0 / 48.0);  // (at least first order)
 }
 
 TEST_CASE("periodic seams: a body straddling x = 0 moves as the same body in the middle of the box") {
