@@ -44,4 +44,7 @@ Scope::~Scope() {
   ++g_calls[p_];
 }
 
+Within::Within(Phase p) : p_(p) { ++t_depth[p]; }
+Within::~Within() { --t_depth[p_]; }
+
 }  // namespace capsflow::profile

@@ -27,4 +27,17 @@ private:
   long long t0_;  // ns; < 0: nested, not timed
 };
 
+// Inside a timed phase on another thread (a worker of a parallel loop whose caller times the
+// phase): the phase's scopes on this thread do not count, so the phase is not counted twice.
+class Within {
+public:
+  explicit Within(Phase p);
+  ~Within();
+  Within(const Within&) = delete;
+  Within& operator=(const Within&) = delete;
+
+private:
+  Phase p_;
+};
+
 }  // namespace capsflow::profile

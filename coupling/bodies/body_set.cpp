@@ -1,8 +1,10 @@
 #include "coupling/bodies/body_set.hpp"
 
+#include <exception>
 #include <vector>
 
 #include "common/error.hpp"
+#include "common/profile.hpp"
 
 namespace capsflow::coupling {
 
@@ -53,12 +55,24 @@ void BodySet::set_block(Points& X, int b, const Points& Xb) const { X.middleRows
 void BodySet::force(const Points& X, Points& F) {
   if (bodies_.size() == 1) {
     bodies_[0]->structure().force(X, F);
-  } else {
+  } else {  // the bodies on the threads, each its own rows (the same numbers on any thread count)
     F.resize(X.rows(), 3);
-    for (int b = 0; b < size(); ++b) {
-      (*this)[b].structure().force(block(X, b), Fb_);
-      F.middleRows(offset(b), Fb_.rows()) = Fb_;
+    const int n = size();
+    std::vector<std::exception_ptr> failed(static_cast<std::size_t>(n));
+    const profile::Scope prof(profile::kShell);  // (the loop's wall time, not the threads' sum)
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int b = 0; b < n; ++b) {
+      const profile::Within within(profile::kShell);
+      try {
+        Points Fb;
+        (*this)[b].structure().force(block(X, b), Fb);
+        F.middleRows(offset(b), Fb.rows()) = Fb;
+      } catch (...) {  // (no exception may leave a parallel region: the first body's is rethrown below)
+        failed[static_cast<std::size_t>(b)] = std::current_exception();
+      }
     }
+    for (const std::exception_ptr& e : failed)
+      if (e) std::rethrow_exception(e);
   }
   if (contact_) contact_->add_forces(X, F);
 }

@@ -44,7 +44,6 @@ private:
   meshes::SurfaceMesh surface_;
   Eigen::SparseMatrix<double> K_;      // block-diagonal stiffness (several bodies)
   std::unique_ptr<Contact> contact_;
-  Points Fb_;
 };
 
 }  // namespace capsflow::coupling
