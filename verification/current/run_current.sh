@@ -18,7 +18,10 @@ cases=(
   "validation case: G = 0.2, 96^3 / 10242, to t = 4|shear $scene --set shell.G=0.2 --set flow.n=96 --set capsule.refine=4 --set time.t_end=4"
   "viscosity ratio 5, 64^3 / 2562, to t = 10|shear $scene --set flow.lambda=5 --set flow.n=64 --set capsule.refine=3"
   "boundary integrals, 642 nodes, to t = 2|bim $scene --set time.t_end=2 --dt 0.005"
+  "channel, 32^3 / 2562, to t = 20|shear apps/scenes/channel_offcentre.toml --set capsule.refine=3 --set time.t_end=20 --set time.vtk_every=0"
+  "suspension of 36 (first body), phi = 0.15, 32^3, to t = 2|shear apps/scenes/suspension_phi0.15.toml --set time.t_end=2 --set time.vtk_every=0"
 )
+export OMP_NUM_THREADS=1  # (the table's "one thread")
 : > "$OUT/runs.txt"
 for c in "${cases[@]}"; do
   name=${c%%|*}
