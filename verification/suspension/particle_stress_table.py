@@ -31,6 +31,8 @@ ROOT = os.path.join(HERE, "..", "..")
 sys.path.insert(0, os.path.join(HERE, "..", "plots"))
 from plot_common import write_table, pyplot, save_atomic  # noqa: E402
 
+from tee import Tee
+
 RES = os.path.join(os.environ.get("VERIFICATION_OUT", os.path.join(ROOT, "out", "verification")), "suspension")
 STEADY_FRACTION = 0.2
 T_MIN = 8.0  # runs shorter than this are transients (the time-step checks)
@@ -143,27 +145,6 @@ def observed_orders(h, q):
             lo, hi = (mid, hi) if f(lo) * f(mid) > 0 else (lo, mid)
         out.append(0.5 * (lo + hi))
     return out
-
-
-class Tee:
-    """Print to the terminal and keep a copy in a file (OUT.txt)."""
-
-    def __init__(self, path):
-        os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
-        self.f, self.out = open(path + ".tmp", "w"), sys.__stdout__
-        self.path = path
-
-    def write(self, s):
-        self.out.write(s)
-        self.f.write(s)
-
-    def flush(self):
-        self.out.flush()
-
-    def close(self):
-        self.f.close()
-        os.replace(self.path + ".tmp", self.path)
-        sys.stdout = self.out
 
 
 def main():

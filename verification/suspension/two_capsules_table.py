@@ -32,6 +32,8 @@ ROOT = os.path.join(HERE, "..", "..")
 sys.path.insert(0, os.path.join(HERE, "..", "plots"))
 from plot_common import write_table, pyplot, save_atomic  # noqa: E402
 
+from tee import Tee
+
 RES = os.path.join(os.environ.get("VERIFICATION_OUT", os.path.join(ROOT, "out", "verification")), "suspension")
 REF = os.path.join(ROOT, "verification", "reference", "incoming")
 LAC = os.path.join(REF, "lac2007_two_capsules_nh_fig4b_dz_dx.csv")
@@ -109,27 +111,6 @@ def metrics(t, dx, dz, gap, lac):
         m.update(lac_points=int(sel.sum()), lac_max_abs_diff=float(np.abs(d).max()), lac_rms_diff=float(np.sqrt((d ** 2).mean())),
                  lac_diffs=[float(v) for v in d])
     return m
-
-
-class Tee:
-    """Print to the terminal and keep a copy in a file (OUT.txt)."""
-
-    def __init__(self, path):
-        os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
-        self.f, self.out = open(path + ".tmp", "w"), sys.__stdout__
-        self.path = path
-
-    def write(self, s):
-        self.out.write(s)
-        self.f.write(s)
-
-    def flush(self):
-        self.out.flush()
-
-    def close(self):
-        self.f.close()
-        os.replace(self.path + ".tmp", self.path)
-        sys.stdout = self.out
 
 
 def main():
