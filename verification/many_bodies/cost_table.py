@@ -36,6 +36,10 @@ def main():
     for r in rows:
         print(f"{r['bodies']:>6} {r['threads']:>3} {r['ms_per_step']:8.2f} " + " ".join(f"{r[p + '_ms_per_step']:13.2f}" for p in PARTS)
               + f" {r['peak_rss_MB']:7.1f}")
+    nw = os.path.join(out, "bench1_nowindow.json")
+    if os.path.isfile(nw):
+        r = json.load(open(nw))["split"][0]
+        print(f"1 body without the window (the whole box): fluid {1e3 * r['fluid_s'] / r['steps']:.2f} ms per step")
     for thr in sorted({r["threads"] for r in rows}):
         rs = [r for r in rows if r["threads"] == thr]
         a, b = rs[0], rs[-1]

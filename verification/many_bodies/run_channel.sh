@@ -23,4 +23,15 @@ for g in "${grids[@]}"; do
   nice -n 10 "$CF" shear "$root/apps/scenes/channel_offcentre.toml" --set flow.n="$1" --set capsule.refine="$2" \
     --set time.t_end="$T" --set time.vtk_every=0 --threads "${THREADS:-1}" --out "$dir" --overwrite --quiet --no-plot > /dev/null
 done
+# the time step's share: two grids again at the adaptive tolerance 1e-4 (the validation report's check)
+if [[ -z "${QUICK:-}" ]]; then
+  for n in 64 96; do
+    dir="${OUT}_tol/n${n}_tol1e-4"
+    if [[ -f "$dir/summary.json" ]] && grep -q '"completed"' "$dir/summary.json" && [[ -z "${RERUN:-}" ]]; then echo "have $dir"; continue; fi
+    echo "run $dir"
+    nice -n 10 "$CF" shear "$root/apps/scenes/channel_offcentre.toml" --set flow.n="$n" --set capsule.refine=3 \
+      --set time.t_end="$T" --set time.vtk_every=0 --set time.tolerance=1e-4 --threads "${THREADS:-1}" --out "$dir" \
+      --overwrite --quiet --no-plot > /dev/null
+  done
+fi
 /usr/bin/python3 "$here/channel_table.py" "$OUT" "$T" ${RESULTS:+--results} ${CHECK:+--check}

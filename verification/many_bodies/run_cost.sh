@@ -27,4 +27,7 @@ for N in $COUNTS; do
   OMP_NUM_THREADS=1 nice -n 10 /usr/bin/time -f "%M" -o "$OUT/rss$N.txt" "$CF" shear "$scene" "${fixed[@]}" \
     --set time.t_end=0.4 --threads 1 --out "$OUT/mem$N" --overwrite --quiet --no-plot > /dev/null
 done
+# one body on the whole box (no window): the fluid's cost when the bodies fill the box
+[[ -f "$OUT/bench1_nowindow.json" && -z "${RERUN:-}" ]] || nice -n 10 "$CF" bench shear --scene "$OUT/bodies1.toml" "${fixed[@]}" \
+  --set flow.window=false --split --threads 1 --repeats 3 --t-end 0.4 --out "$OUT/scratch1" --json > "$OUT/bench1_nowindow.json"
 /usr/bin/python3 "$here/cost_table.py" "$OUT" ${RESULTS:+--results}
