@@ -14,14 +14,12 @@ finest grids); the box runs with q(L) = q_inf + c / L^3 (the decay of a stressle
 whose q_inf - q(10) moves the IB's q0 to an unbounded flow. Prints the tables (and keeps them in
 OUT.txt); writes OUT.csv, OUT.json and OUT.png; --store copies the four into verification/results/suspension/.
 """
-import argparse
 import csv
 import glob
 import json
 import math
 import os
 import re
-import shutil
 import sys
 
 import numpy as np
@@ -31,7 +29,7 @@ ROOT = os.path.join(HERE, "..", "..")
 sys.path.insert(0, os.path.join(HERE, "..", "plots"))
 from plot_common import write_table, pyplot, save_atomic  # noqa: E402
 
-from tee import Tee
+from tee import finish, table_args
 
 RES = os.path.join(os.environ.get("VERIFICATION_OUT", os.path.join(ROOT, "out", "verification")), "suspension")
 STEADY_FRACTION = 0.2
@@ -148,12 +146,7 @@ def observed_orders(h, q):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--runs", default=os.path.join(RES, "particle_stress"))
-    ap.add_argument("--out", default=os.path.join(RES, "particle_stress"))
-    ap.add_argument("--store", action="store_true", help="copy OUT.{txt,csv,json,png} into verification/results/suspension/")
-    a = ap.parse_args()
-    sys.stdout = Tee(a.out + ".txt")
+    a = table_args(RES, "particle_stress")
 
     ib = {}  # G -> [(n, refine, steady)]
     for d in glob.glob(os.path.join(a.runs, "ib", "g*_n*_r*")):
@@ -310,15 +303,7 @@ def main():
                               "bim_small_G": lim, "steady_fraction": STEADY_FRACTION,
                               "note": "stresslets over mu gammadot V; N1, N2 per unit volume fraction; IB: 10a box, walls at z = +-5a, periodic x, y; BIM: unbounded"})
     plot(a.out, Gs, ib, bim, summary, fits, bim_series)
-    sys.stdout.close()  # (the table in OUT.txt ends here)
-    print("wrote", a.out + ".{txt,csv,json,png}")
-    if a.store:
-        dest = os.path.join(ROOT, "verification", "results", "suspension")
-        os.makedirs(dest, exist_ok=True)
-        for ext in ("txt", "csv", "json", "png"):
-            if os.path.exists(f"{a.out}.{ext}"):
-                shutil.copy(f"{a.out}.{ext}", dest)
-        print("stored in", os.path.normpath(dest))
+    finish(a, ROOT)
 
 
 def plot(out, Gs, ib, bim, summary, fits, bim_series):

@@ -1,4 +1,4 @@
-"""Shared by the suspension tables: print to the terminal and keep a copy in a file."""
+"""Shared by the suspension tables: their options, a printer to the terminal and a file, the store step."""
 import os
 import sys
 
@@ -22,3 +22,31 @@ class Tee:
         self.f.close()
         os.replace(self.path + ".tmp", self.path)
         sys.stdout = self.out
+
+
+def table_args(res, name):
+    """The tables' options (--runs, --out, --store) and the printer: stdout goes to OUT.txt as well."""
+    import argparse
+
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--runs", default=os.path.join(res, name))
+    ap.add_argument("--out", default=os.path.join(res, name))
+    ap.add_argument("--store", action="store_true", help="copy OUT.{txt,csv,json,png} into verification/results/suspension/")
+    a = ap.parse_args()
+    sys.stdout = Tee(a.out + ".txt")
+    return a
+
+
+def finish(a, root):
+    """Closes OUT.txt; with --store copies OUT.{txt,csv,json,png} into verification/results/suspension/."""
+    import shutil
+
+    sys.stdout.close()  # (the table in OUT.txt ends here)
+    print("wrote", a.out + ".{txt,csv,json,png}")
+    if a.store:
+        dest = os.path.join(root, "verification", "results", "suspension")
+        os.makedirs(dest, exist_ok=True)
+        for ext in ("txt", "csv", "json", "png"):
+            if os.path.exists(f"{a.out}.{ext}"):
+                shutil.copy(f"{a.out}.{ext}", dest)
+        print("stored in", os.path.normpath(dest))

@@ -17,12 +17,10 @@ grids, the spread of the other fits as the uncertainty). Prints the table (and k
 OUT.txt); writes OUT.csv, OUT.json and OUT.png; --store copies the four into
 verification/results/suspension/.
 """
-import argparse
 import csv
 import glob
 import json
 import os
-import shutil
 import sys
 
 import numpy as np
@@ -32,7 +30,7 @@ ROOT = os.path.join(HERE, "..", "..")
 sys.path.insert(0, os.path.join(HERE, "..", "plots"))
 from plot_common import write_table, pyplot, save_atomic  # noqa: E402
 
-from tee import Tee
+from tee import finish, table_args
 
 RES = os.path.join(os.environ.get("VERIFICATION_OUT", os.path.join(ROOT, "out", "verification")), "suspension")
 REF = os.path.join(ROOT, "verification", "reference", "incoming")
@@ -114,12 +112,7 @@ def metrics(t, dx, dz, gap, lac):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--runs", default=os.path.join(RES, "two_capsules"))
-    ap.add_argument("--out", default=os.path.join(RES, "two_capsules"))
-    ap.add_argument("--store", action="store_true", help="copy OUT.{txt,csv,json,png} into verification/results/suspension/")
-    a = ap.parse_args()
-    sys.stdout = Tee(a.out + ".txt")
+    a = table_args(RES, "two_capsules")
     lac = read_csv(LAC, ["dx_over_2a", "dz_over_2a"])
     ht, hx, hz = read_csv(HUET, ["t_gammadot", "dx_over_2a", "dz_over_2a"])
 
@@ -205,15 +198,7 @@ def main():
                               "note": "lengths over 2a; dx = x1 - x0, dz = z1 - z0 (body 1 starts upstream, above); "
                                       "the published curve's capillary number and prestress are not confirmed (verification/reference/incoming/README.md)"})
     plot(a.out, runs, lac, (hx, hz), seq, fit)
-    sys.stdout.close()  # (the table in OUT.txt ends here)
-    print("wrote", a.out + ".{txt,csv,json,png}")
-    if a.store:
-        dest = os.path.join(ROOT, "verification", "results", "suspension")
-        os.makedirs(dest, exist_ok=True)
-        for ext in ("txt", "csv", "json", "png"):
-            if os.path.exists(f"{a.out}.{ext}"):
-                shutil.copy(f"{a.out}.{ext}", dest)
-        print("stored in", os.path.normpath(dest))
+    finish(a, ROOT)
 
 
 def plot(out, runs, lac, huet, seq, fit=None):
