@@ -10,6 +10,7 @@ option(CAPSFLOW_SANITIZE       "Build with AddressSanitizer + UndefinedBehaviorS
 option(CAPSFLOW_WITH_GMSH      "gmsh C++ API for .geo/.msh input"                    ON)
 option(CAPSFLOW_NATIVE         "Tune for this machine (-march=native)"                OFF)
 option(CAPSFLOW_PYTHON        "Build the Python module (import capsflow; pybind11)"  ON)
+set(CAPSFLOW_MPI AUTO CACHE STRING "Distributed runs with MPI and FFTW-MPI (AUTO: if installed, ON, OFF)")
 option(CAPSFLOW_FUZZ           "Build the fuzzing harnesses with libFuzzer (clang, fuzz/)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

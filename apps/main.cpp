@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "apps/command.hpp"
+#include "common/comm.hpp"
 #include "common/error.hpp"
 
 namespace capsflow::app {
@@ -16,8 +17,20 @@ std::vector<Command>& registry() {
 }
 }  // namespace capsflow::app
 
+namespace {
+// The exit of a failed command: in an MPI job the other ranks may be waiting in a collective, so the
+// whole job ends (every rank that fails says why, with its rank).
+int fail(int code, const std::string& message) {
+  if (capsflow::comm::size() > 1) capsflow::comm::abort(code, message);
+  std::cerr << "capsflow: " << message << "\n";
+  capsflow::comm::finalize();
+  return code;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace capsflow::app;
+  capsflow::comm::init(&argc, &argv);  // (only under mpirun / srun)
   CLI::App app{"capsflow: liquid capsules enclosed by thin Kirchhoff-Love shells in flow (Le & Tan 2010)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "capsflow 0.1.0");
@@ -46,16 +59,15 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);  // prints --help / the option error
+    capsflow::comm::finalize();
     return code == 0 ? 0 : 2;
   } catch (const capsflow::Error& e) {
-    std::cerr << "capsflow: error: " << e.what() << "\n";
-    return 2;
+    return fail(2, std::string("error: ") + e.what());
   } catch (const std::bad_alloc&) {
-    std::cerr << "capsflow: error: out of memory (reduce the problem size, e.g. flow.n or capsule.refine)\n";
-    return 2;
+    return fail(2, "error: out of memory (reduce the problem size, e.g. flow.n or capsule.refine)");
   } catch (const std::exception& e) {
-    std::cerr << "capsflow: internal error: " << e.what() << "\n";
-    return 3;
+    return fail(3, std::string("internal error: ") + e.what());
   }
+  capsflow::comm::finalize();
   return 0;
 }

@@ -20,6 +20,23 @@ endif()
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_library(FFTW3_THREADS_LIBRARY fftw3_threads REQUIRED)
 
+# MPI (Open MPI) with FFTW's MPI transposes: distributed runs under mpirun (common/comm.hpp,
+# fluid/stokes_slab.hpp). AUTO: on when both are installed; a serial build works without them.
+set(CAPSFLOW_HAVE_MPI OFF)
+if(NOT CAPSFLOW_MPI STREQUAL "OFF")
+  enable_language(C)  # (MPI's C interface: the C++ bindings are deprecated)
+  find_package(MPI COMPONENTS C)
+  find_library(FFTW3_MPI_LIBRARY fftw3_mpi)
+  find_path(FFTW3_MPI_INCLUDE_DIR fftw3-mpi.h)
+  if(MPI_C_FOUND AND FFTW3_MPI_LIBRARY AND FFTW3_MPI_INCLUDE_DIR)
+    set(CAPSFLOW_HAVE_MPI ON)
+  elseif(CAPSFLOW_MPI STREQUAL "ON")
+    message(FATAL_ERROR "CAPSFLOW_MPI=ON needs libopenmpi-dev and libfftw3-mpi-dev")
+  endif()
+  find_program(MPIEXEC_EXECUTABLE NAMES mpirun mpiexec)
+endif()
+message(STATUS "capsflow: MPI ${CAPSFLOW_HAVE_MPI}")
+
 if(CAPSFLOW_WITH_GMSH)
   find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
   find_library(GMSH_LIBRARY gmsh REQUIRED)

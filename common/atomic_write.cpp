@@ -5,12 +5,14 @@
 #include <fstream>
 #include <unistd.h>
 
+#include "common/comm.hpp"
 #include "common/error.hpp"
 #include "common/profile.hpp"
 
 namespace capsflow {
 
 void write_atomic(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  if (!comm::root()) return;  // (an MPI job's files are rank 0's)
   const profile::Scope prof(profile::kIO);
   namespace fs = std::filesystem;
   const fs::path target(path);

@@ -1,6 +1,6 @@
 #pragma once
 // Atomic file output: write to "<path>.tmp.<pid>", flush, rename over <path>. A crash or Ctrl-C
-// mid-write never leaves a truncated result behind.
+// mid-write never leaves a truncated result behind. In an MPI job only rank 0 writes (common/comm.hpp).
 #include <functional>
 #include <iosfwd>
 #include <string>

@@ -9,6 +9,7 @@ set(COUPLING_SOURCES
   ib/ib_model.cpp
   ib/indicator.cpp
   ib/interface.cpp
+  ib/slab_stokes_flow.cpp
   ib/spreading.cpp
   ib/stokes_flow.cpp
   ib/unsteady_flow.cpp

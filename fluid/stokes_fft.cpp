@@ -61,37 +61,46 @@ std::size_t StokesFFT::memory_bytes() const {
 }
 
 void StokesFFT::solve_mode0(const Walls& walls, double scale, bool has_q) {
-  const int nz = g_.nz;
-  const double hz = g_.hz, c1 = -beta_ / (hz * hz), c0 = alpha_ + 2 * beta_ / (hz * hz);
-  const double nn = double(g_.nx) * g_.ny;
   const std::size_t plane = std::size_t(g_.ny) * nxh_;
+  solve_mode0_column(g_, alpha_, beta_, walls, scale, {fu_.data(), fv_.data(), fw_.data(), fp_.data()},
+                     has_q ? fq_.data() : nullptr, plane);
+}
+
+// The mode (0, 0) of every plane (stride apart in each array): u, v by tridiagonal solves with the
+// walls' lift, w from continuity, p from the w equation (mean removed).
+void solve_mode0_column(const Grid& g, double alpha, double beta, const Walls& walls, double scale,
+                        const std::array<cplx*, 4>& fuvwp, const cplx* fq, std::size_t plane) {
+  const int nz = g.nz;
+  const double hz = g.hz, c1 = -beta / (hz * hz), c0 = alpha + 2 * beta / (hz * hz);
+  const double nn = double(g.nx) * g.ny;
   std::vector<cplx> x(nz);
   std::vector<double> buf(4 * std::size_t(nz) + 2, c1);
   double *a = buf.data(), *c = a + nz, *d = a + 2 * nz, *tw = a + 3 * nz;
   for (int k = 0; k < nz; ++k) d[k] = (k == 0 || k == nz - 1) ? c0 - c1 : c0;
   for (int comp = 0; comp < 2; ++comp) {
-    CField& f = comp == 0 ? fu_ : fv_;
+    cplx* f = fuvwp[comp];
     for (int k = 0; k < nz; ++k) x[k] = f[k * plane];
     if (comp == 0) {  // wall lift: the ghost u_{-1} = 2 U_b - u_0 moves 2 beta U_b / hz^2 to the rhs
-      x[0] += nn * 2 * beta_ * walls.u_bottom / (hz * hz);
-      x[nz - 1] += nn * 2 * beta_ * walls.u_top / (hz * hz);
+      x[0] += nn * 2 * beta * walls.u_bottom / (hz * hz);
+      x[nz - 1] += nn * 2 * beta * walls.u_top / (hz * hz);
     }
     thomas(nz, a, d, c, x.data(), tw);
     for (int k = 0; k < nz; ++k) f[k * plane] = scale * x[k];
   }
   // w from continuity (w_0 = 0), then p from the w equation (p_0 = 0, mean removed).
+  cplx *fw = fuvwp[2], *fp = fuvwp[3];
   std::vector<cplx> w(nz + 1, 0.0), p(nz, 0.0);
-  for (int k = 0; k + 1 < nz; ++k) w[k + 1] = w[k] + hz * (has_q ? fq_[k * plane] : cplx(0.0));
+  for (int k = 0; k + 1 < nz; ++k) w[k + 1] = w[k] + hz * (fq ? fq[k * plane] : cplx(0.0));
   cplx mean = 0.0;
   for (int k = 1; k < nz; ++k) {
     const cplx tf = c0 * w[k] + c1 * (w[k - 1] + w[k + 1]);
-    p[k] = p[k - 1] + hz * (fw_[k * plane] - tf);
+    p[k] = p[k - 1] + hz * (fw[k * plane] - tf);
     mean += p[k];
   }
   mean /= double(nz);
   for (int k = 0; k < nz; ++k) {
-    fw_[k * plane] = scale * w[k];
-    fp_[k * plane] = scale * (p[k] - mean);
+    fw[k * plane] = scale * w[k];
+    if (fp) fp[k * plane] = scale * (p[k] - mean);
   }
 }
 

@@ -8,6 +8,7 @@
 // repacking); modes (mx, my) and (mx, ny-my) share them. Steady Stokes: alpha = 0, beta = mu.
 // Implicit Euler/CN steps: alpha = rho/dt, beta = mu or mu/2. The discrete equations hold to
 // round-off (the same solution as the coupled banded LU of StokesBanded, to round-off).
+#include <array>
 #include <vector>
 
 #include "fluid/fft.hpp"
@@ -58,5 +59,10 @@ private:
  std::vector<double> b0_, b1_, b2_;           // bands of Dz^T Lc Dz on the interior w faces
  std::vector<modes::Factors> work_;           // one per thread
 };
+
+// The mode (0, 0) of the solve above on its column of planes (each array's values `plane` apart,
+// in the FFT's scaling; fp may be null): shared by StokesFFT and the distributed StokesSlab.
+void solve_mode0_column(const Grid& g, double alpha, double beta, const Walls& walls, double scale,
+                        const std::array<cplx*, 4>& fuvwp, const cplx* fq, std::size_t plane);
 
 }  // namespace capsflow::fluid

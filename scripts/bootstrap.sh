@@ -9,7 +9,8 @@ cd "$(dirname "$0")/.."
 PACKAGES=(build-essential cmake pkg-config libeigen3-dev libsuitesparse-dev libfftw3-dev
           gmsh libgmsh-dev doctest-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
           liblapack-dev libopenblas0-pthread libhdf5-dev python3 python3-dev python3-numpy python3-scipy
-          python3-matplotlib python3-meshio python3-vtk9 python3-h5py pybind11-dev)
+          python3-matplotlib python3-meshio python3-vtk9 python3-h5py pybind11-dev
+          libopenmpi-dev openmpi-bin libfftw3-mpi-dev)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -64,3 +64,12 @@ if(CAPSFLOW_BUILD_TESTS AND CAPSFLOW_BUILD_APPS AND Python3_EXECUTABLE)
                    $<TARGET_FILE:capsflow> ${CMAKE_CURRENT_BINARY_DIR}/cmd_stretch_check)
   set_tests_properties(stretch_cmd_json PROPERTIES LABELS unit TIMEOUT 120)
 endif()
+
+# MPI runs against serial runs (verification/mpi/same_answers.sh): the sphere, two capsules and the
+# channel on 1 and 2 ranks equal to the serial whole-box run bit for bit, to the default window
+# solve within 1e-10; a run stopped on 2 ranks resumes on 1 rank and serially.
+if(CAPSFLOW_BUILD_TESTS AND CAPSFLOW_BUILD_APPS AND CAPSFLOW_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+  add_test(NAME mpi_same_answers
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/same_answers.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/mpi-same-answers)
+  set_tests_properties(mpi_same_answers PROPERTIES LABELS "verification;mpi" TIMEOUT 600 PROCESSORS 2)
+endif()

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include "common/comm.hpp"
+
 namespace capsflow::verification {
 
 std::string plot_dir() {
@@ -16,6 +18,7 @@ std::string plot_dir() {
 
 bool run_plot(const std::string& script, const std::string& args) {
   namespace fs = std::filesystem;
+  if (!capsflow::comm::root()) return true;  // (an MPI job's plots are rank 0's, as its files)
   const fs::path path = fs::path(plot_dir()) / script;
   const std::string python = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   if (!fs::exists(path)) {

@@ -12,6 +12,7 @@
 #include "coupling/ib/background_flow.hpp"
 #include "coupling/ib/ib_kernel.hpp"
 #include "coupling/ib/ib_model.hpp"
+#include "coupling/ib/slab_stokes_flow.hpp"
 #include "coupling/ib/spreading.hpp"
 #include "coupling/ib/stokes_flow.hpp"
 #include "coupling/ib/unsteady_flow.hpp"
@@ -112,13 +113,24 @@ void IBPhysics::plans(const Scene& s, const RunContext& ctx) {
               << ": the plans are measured anew (the resumed run may differ from the original by round-off)\n";
 }
 
+// What an MPI run (distributed exact Stokes solve) covers so far: Stokes flow at lambda = 1.
+void check_distributed(const Scene& s) {
+  if (s.flow.Re > 0) throw Error(s.source, 0, "flow.Re = " + std::to_string(s.flow.Re) + ": MPI runs are Stokes flow only (flow.Re = 0) in this version");
+  if (s.flow.lambda != 1.0)
+    throw Error(s.source, 0, "flow.lambda = " + std::to_string(s.flow.lambda) + ": MPI runs take lambda = 1 only in this version");
+  if (s.output.format != "vtk") throw Error(s.source, 0, "output.format = \"" + s.output.format + "\": MPI runs write VTK only in this version");
+}
+
 void IBPhysics::make_flow(const Scene& s) {
   const double mu = 1.0;  // the exterior viscosity, the unit of viscosity
   const fluid::Walls w = background_->walls(grid_), sym = fluid::Walls::shear(background_->shear_rate(), grid_);
   if (s.flow.Re > 0 && (w.u_bottom != sym.u_bottom || w.u_top != sym.u_top))
     throw Error("flow.background = \"" + background_->name() +
                 "\": the time-stepping flow solvers (flow.Re > 0) take simple shear between the walls only");
-  if (s.flow.scheme == "paper" && s.flow.Re > 0) {
+  if (distributed_flow_available()) {
+    check_distributed(s);
+    flow_ = std::make_unique<SlabStokesFlow>(grid_, mu, *background_);
+  } else if (s.flow.scheme == "paper" && s.flow.Re > 0) {
     flow_ = make_paper_flow(grid_, s.flow.Re, *background_);
   } else if (s.flow.Re > 0) {
     flow_ = make_unsteady_flow(grid_, s.flow.Re, *background_);
@@ -134,9 +146,13 @@ void IBPhysics::make_flow(const Scene& s) {
 const fluid::Grid* IBPhysics::flow_field(const Points& X, fluid::MacField& u, fluid::Field& p) {
   if (scene_.flow.Re > 0) return flow_->field(fluid::MacField(grid_), u, p) ? &grid_ : nullptr;  // (the committed state)
   if (!probe_) {
-    auto steady = std::make_unique<SteadyStokesFlow>(grid_, 1.0, *background_, false);
-    steady->use_window(false);
-    probe_flow_ = std::move(steady);
+    if (distributed_flow_available()) {
+      probe_flow_ = std::make_unique<SlabStokesFlow>(grid_, 1.0, *background_);
+    } else {
+      auto steady = std::make_unique<SteadyStokesFlow>(grid_, 1.0, *background_, false);
+      steady->use_window(false);
+      probe_flow_ = std::move(steady);
+    }
     probe_ = std::make_unique<IBModel>(bodies_, *probe_flow_);
     probe_->set_indicator_cutoff(scene_.flow.indicator_cutoff);
     probe_->set_kernel(kernel_);

@@ -7,6 +7,8 @@
 
 #include <unistd.h>
 
+#include "common/comm.hpp"
+
 namespace capsflow::coupling {
 
 namespace {
@@ -19,7 +21,7 @@ std::string fmt_time(double s) {
 }
 }  // namespace
 
-Progress::Progress(bool on) : on_(on), tty_(isatty(fileno(stderr))) {}
+Progress::Progress(bool on) : on_(on && comm::root()), tty_(isatty(fileno(stderr))) {}
 
 void Progress::at_output(const OutputEvent& e, double t_stop, const StepState& st, double el) {
   const long tenth = std::lround(10.0 * e.t / t_stop);

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "common/atomic_write.hpp"
+#include "common/comm.hpp"
 #include "common/error.hpp"
 #include "coupling/run/ib_physics.hpp"
 #include "coupling/run/run_directory.hpp"
@@ -23,12 +24,13 @@ Simulation::Parts::Parts(const Scene& s, const RunOptions& o, PhysicsFactory mak
   if (opt.strict && !warnings.empty()) throw Error(warnings.front() + " (--strict)");
   if (opt.resume && opt.overwrite) throw Error("--resume and --overwrite exclude each other");
   const bool existed = std::filesystem::exists(dir);
-  lock = claim_run_dir(dir, opt.resume ? RunDirMode::Resume : opt.overwrite ? RunDirMode::Overwrite : RunDirMode::New);
+  if (comm::root())  // (an MPI job's directory is rank 0's: the others only read a checkpoint)
+    lock = claim_run_dir(dir, opt.resume ? RunDirMode::Resume : opt.overwrite ? RunDirMode::Overwrite : RunDirMode::New);
   try {
     build(make_physics ? make_physics : PhysicsFactory(make_ib_physics));
   } catch (...) {  // refused before anything was written: no lock file, no new empty directory left behind
     lock.reset();
-    if (run_files(dir).empty()) {
+    if (comm::root() && run_files(dir).empty()) {
       std::error_code ec;
       std::filesystem::remove(dir + "/.capsflow.lock", ec);
       if (!existed && std::filesystem::is_empty(dir, ec)) std::filesystem::remove(dir, ec);

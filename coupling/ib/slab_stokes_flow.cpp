@@ -1,0 +1,111 @@
+#include "coupling/ib/slab_stokes_flow.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <istream>
+#include <ostream>
+
+#include "common/comm.hpp"
+#include "common/error.hpp"
+#include "common/profile.hpp"
+#ifdef CAPSFLOW_HAVE_MPI
+#include "fluid/stokes_slab.hpp"
+#endif
+
+namespace capsflow::coupling {
+
+bool distributed_flow_available() {
+#ifdef CAPSFLOW_HAVE_MPI
+  return comm::active();
+#else
+  return false;
+#endif
+}
+
+#ifdef CAPSFLOW_HAVE_MPI
+
+SlabStokesFlow::SlabStokesFlow(const fluid::Grid& g, double viscosity, const BackgroundFlow& background)
+    : g_(g), bg_(background), slab_(std::make_unique<fluid::StokesSlab>(g, 0.0, viscosity)) {
+  if (!(viscosity > 0)) throw Error("viscosity must be positive");
+}
+SlabStokesFlow::~SlabStokesFlow() = default;
+int SlabStokesFlow::planes_k0() const { return slab_->k0(); }
+int SlabStokesFlow::planes_k1() const { return slab_->k1(); }
+
+// The cell planes the kernels reaching zmin..zmax read (one plane to spare either side).
+void SlabStokesFlow::set_region(double zmin, double zmax, double, double) {
+  if (!(std::isfinite(zmin) && std::isfinite(zmax))) {  // a blown-up run: its checks stop it
+    rk0_ = 0, rk1_ = -1;
+    return;
+  }
+  rk0_ = std::max(0, int(std::floor((zmin - g_.z0()) / g_.hz)) - 2);
+  rk1_ = std::min(g_.nz, int(std::ceil((zmax - g_.z0()) / g_.hz)) + 2);
+}
+
+void SlabStokesFlow::run(const fluid::MacField& f, fluid::MacField& u, fluid::Field* p, bool background, int a, int b) {
+  const profile::Scope prof(profile::kFluid);
+  ++solves_;
+  if (u.u.size() != g_.size(fluid::Comp::U)) u = fluid::MacField(g_);
+  slab_->solve(f, u, p, background ? bg_.walls(g_) : fluid::Walls{});
+  if (background && bg_.driven()) {  // the driven part of the background (beyond the walls' profile)
+    for (int k = slab_->k0(); k < slab_->k1(); ++k) {
+      const double uk = bg_.u_at_plane(k, g_) - bg_.walls_profile(k, g_);
+      for (std::size_t n = std::size_t(k) * g_.plane(), e = n + g_.plane(); n < e; ++n) u.u[n] += uk;
+    }
+  }
+  slab_->gather(u, a, b, p);
+}
+
+void SlabStokesFlow::solve(const fluid::MacField& f, double, fluid::MacField& u) {
+  run(f, u, nullptr, true, rk0_, rk1_ < 0 ? g_.nz : rk1_);
+}
+
+void SlabStokesFlow::solve_disturbance(const fluid::MacField& f, fluid::MacField& u) {
+  run(f, u, nullptr, false, rk0_, rk1_ < 0 ? g_.nz : rk1_);
+}
+
+bool SlabStokesFlow::field(const fluid::MacField& f, fluid::MacField& u, fluid::Field& p) {
+  u = fluid::MacField(g_);
+  p.assign(g_.cells(), 0.0);
+  run(f, u, &p, true, 0, g_.nz);
+  return true;
+}
+
+// The same bytes as SteadyStokesFlow without a window or a warm state.
+void SlabStokesFlow::save_state(std::ostream& os) const {
+  const int k[3] = {0, 0, -1};
+  os.write(reinterpret_cast<const char*>(k), sizeof k);
+}
+
+void SlabStokesFlow::load_state(std::istream& is) {
+  int k[3] = {0, 0, -1};
+  is.read(reinterpret_cast<char*>(k), sizeof k);
+  if (!is || k[0] < 0 || k[1] > g_.nz || (k[1] > 0 && k[1] <= k[0])) throw Error("corrupt checkpoint (flow window)");
+  if (k[2] != -1) throw Error("checkpoint holds a variable-viscosity state: not an MPI run's (lambda = 1 only)");
+}
+
+#else
+
+}  // namespace capsflow::coupling
+namespace capsflow::fluid {
+class StokesSlab {};  // (a build without MPI never makes one)
+}  // namespace capsflow::fluid
+namespace capsflow::coupling {
+
+SlabStokesFlow::SlabStokesFlow(const fluid::Grid& g, double, const BackgroundFlow& background) : g_(g), bg_(background) {
+  throw Error("this capsflow was built without MPI (libopenmpi-dev, libfftw3-mpi-dev; CAPSFLOW_MPI)");
+}
+SlabStokesFlow::~SlabStokesFlow() = default;
+int SlabStokesFlow::planes_k0() const { return 0; }
+int SlabStokesFlow::planes_k1() const { return g_.nz; }
+void SlabStokesFlow::set_region(double, double, double, double) {}
+void SlabStokesFlow::run(const fluid::MacField&, fluid::MacField&, fluid::Field*, bool, int, int) {}
+void SlabStokesFlow::solve(const fluid::MacField&, double, fluid::MacField&) {}
+void SlabStokesFlow::solve_disturbance(const fluid::MacField&, fluid::MacField&) {}
+bool SlabStokesFlow::field(const fluid::MacField&, fluid::MacField&, fluid::Field&) { return false; }
+void SlabStokesFlow::save_state(std::ostream&) const {}
+void SlabStokesFlow::load_state(std::istream&) {}
+
+#endif
+
+}  // namespace capsflow::coupling

@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# MPI runs against serial runs: the same summary (every final number) on 1 and 2 ranks, and a run
+# stopped on 2 ranks and resumed on 1 rank / serially equal to the uninterrupted run.
+#   bash verification/mpi/same_answers.sh [BUILD_DIR] [OUT_DIR]
+# Writes OUT_DIR/same_answers.{csv,json} and prints the table; exit 1 if a comparison fails.
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+build="${1:-$root/build}"
+out="${2:-$root/out/mpi/same_answers}"
+cf="$build/apps/capsflow"
+mpirun_=(mpirun --allow-run-as-root --oversubscribe)
+mkdir -p "$out"
+S="$root/apps/scenes"
+small=(--set flow.n=32 --set capsule.refine=2 --set time.t_end=2)
+two=(--set flow.n=32 --set time.t_end=2)
+chan=(--set flow.n=32 --set time.t_end=2)
+run() {  # name, launcher (serial | npN), scene, args...
+  local name=$1 how=$2 scene=$3
+  shift 3
+  local pre=()
+  [[ $how == np* ]] && pre=("${mpirun_[@]}" -np "${how#np}")
+  "${pre[@]}" "$cf" shear "$scene" "$@" --out "$out/$name" --overwrite --quiet > /dev/null
+}
+resume() {  # name, launcher, args...
+  local name=$1 how=$2
+  shift 2
+  local pre=()
+  [[ $how == np* ]] && pre=("${mpirun_[@]}" -np "${how#np}")
+  "${pre[@]}" "$cf" shear --out "$out/$name" --resume "$@" --quiet > /dev/null
+}
+run sphere_serial serial "$S/sphere_nh_G0.1.toml" "${small[@]}"
+run sphere_serial_nowindow serial "$S/sphere_nh_G0.1.toml" "${small[@]}" --set flow.window=false
+run sphere_np1 np1 "$S/sphere_nh_G0.1.toml" "${small[@]}"
+run sphere_np2 np2 "$S/sphere_nh_G0.1.toml" "${small[@]}"
+run two_serial_nowindow serial "$S/two_capsules_shear.toml" "${two[@]}" --set flow.window=false
+run two_np2 np2 "$S/two_capsules_shear.toml" "${two[@]}"
+run channel_serial_nowindow serial "$S/channel_offcentre.toml" "${chan[@]}" --set flow.window=false
+run channel_np2 np2 "$S/channel_offcentre.toml" "${chan[@]}"
+# stopped at t = 1 (the step before it is cut to end there) and resumed: on the same 2 ranks (the
+# reference), on 1 rank, serially; and a serial run stopped and resumed the same way
+run restart_np2_np2 np2 "$S/sphere_nh_G0.1.toml" "${small[@]}" --stop-at 1
+resume restart_np2_np2 np2
+run restart_serial_serial serial "$S/sphere_nh_G0.1.toml" "${small[@]}" --set flow.window=false --stop-at 1
+resume restart_serial_serial serial
+run restart_np2_np1 np2 "$S/sphere_nh_G0.1.toml" "${small[@]}" --stop-at 1
+resume restart_np2_np1 np1
+run restart_np2_serial np2 "$S/sphere_nh_G0.1.toml" "${small[@]}" --stop-at 1
+resume restart_np2_serial serial
+/usr/bin/python3 "$here/same_answers.py" "$out"
