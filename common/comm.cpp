@@ -101,6 +101,15 @@ double sum(double x) {
   return x;
 }
 
+void sum_in_place(double* x, long n) {
+#ifdef CAPSFLOW_HAVE_MPI
+  if (g_active && n > 0) MPI_Allreduce(MPI_IN_PLACE, x, int(n), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+#else
+  (void)x;
+  (void)n;
+#endif
+}
+
 long long world_handle() {
 #ifdef CAPSFLOW_HAVE_MPI
   return (long long)(MPI_COMM_WORLD);  // (Open MPI: a pointer; MPICH: an int)

@@ -22,6 +22,7 @@ void barrier();
 // The largest / the sum over the ranks (a no-op when not active).
 double max(double x);
 double sum(double x);
+void sum_in_place(double* x, long n);  // element-wise over the ranks
 // The MPI communicator (MPI_Comm cast to a pointer-sized integer): for the modules that talk MPI.
 long long world_handle();
 

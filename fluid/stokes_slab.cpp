@@ -162,6 +162,45 @@ void StokesSlab::gather_component(double* x, int a, int b) const {
   MPI_Type_free(&plane);
 }
 
+// Every rank sends each other rank the planes of its own that the other's ghost range holds.
+void StokesSlab::ghosts_component(double* x, int width) const {
+  const int P = int(plane_start_.size()) - 1;
+  int me = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  auto overlap = [&](int owner, int reader, int& lo, int& hi) {
+    const int r0 = plane_start_[reader], r1 = plane_start_[reader + 1];
+    const int a = std::max(0, r0 - width), b = std::min(g_.nz, r1 + width);
+    lo = std::max(a, plane_start_[owner]), hi = std::min(b, plane_start_[owner + 1]);
+    if (owner == reader || hi < lo) hi = lo;
+  };
+  std::vector<int> sc(P), sd(P), rc(P), rd(P);
+  int total = 0;
+  for (int r = 0; r < P; ++r) {
+    int lo, hi;
+    overlap(me, r, lo, hi);
+    sc[r] = hi - lo, sd[r] = total, total += hi - lo;
+    overlap(r, me, lo, hi);
+    rc[r] = hi - lo, rd[r] = lo;
+  }
+  const std::size_t pl = g_.plane();
+  std::vector<double> send(std::size_t(total) * pl);
+  for (int r = 0; r < P; ++r) {
+    int lo, hi;
+    overlap(me, r, lo, hi);
+    std::copy(x + std::size_t(lo) * pl, x + std::size_t(hi) * pl, send.data() + std::size_t(sd[r]) * pl);
+  }
+  MPI_Datatype plane;
+  MPI_Type_contiguous(int(pl), MPI_DOUBLE, &plane);
+  MPI_Type_commit(&plane);
+  MPI_Alltoallv(send.data(), sc.data(), sd.data(), plane, x, rc.data(), rd.data(), plane, MPI_COMM_WORLD);
+  MPI_Type_free(&plane);
+}
+
+void StokesSlab::exchange_ghosts(MacField& u, int width) const {
+  const profile::Scope prof(profile::kFluid);
+  for (int c = 0; c < 3; ++c) ghosts_component(u[c].data(), width);  // (w: faces 0 and nz stay zero)
+}
+
 void StokesSlab::gather(MacField& u, int a, int b, Field* p) const {
   const profile::Scope prof(profile::kFluid);
   a = std::max(a, 0), b = std::min(b, g_.nz);

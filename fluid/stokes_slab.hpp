@@ -33,6 +33,8 @@ public:
   void solve(const MacField& f, MacField& u, Field* p, const Walls& walls = {});
   // Cell planes [a, b) of u, v (and p) and the w faces a .. b from their owners to every rank.
   void gather(MacField& u, int a, int b, Field* p = nullptr) const;
+  // The `width` planes (cells of u, v; faces of w) on either side of this rank's from their owners.
+  void exchange_ghosts(MacField& u, int width) const;
   // Seconds in the last solve: plane FFTs, transposes, mode solves (this rank).
   struct Split {
     double fft = 0, transpose = 0, modes = 0;
@@ -44,6 +46,7 @@ private:
   void solve_modes(const Walls& walls, double s);
   void transform_backward(MacField& u, Field* p);
   void gather_component(double* x, int a, int b) const;
+  void ghosts_component(double* x, int width) const;
 
   Grid g_;
   double alpha_, beta_;

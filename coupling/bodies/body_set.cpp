@@ -3,6 +3,7 @@
 #include <exception>
 #include <vector>
 
+#include "common/comm.hpp"
 #include "common/error.hpp"
 #include "common/profile.hpp"
 
@@ -55,6 +56,8 @@ void BodySet::set_block(Points& X, int b, const Points& Xb) const { X.middleRows
 void BodySet::force(const Points& X, Points& F) {
   if (bodies_.size() == 1) {
     bodies_[0]->structure().force(X, F);
+  } else if (comm::size() > 1) {
+    distributed_force(X, F);
   } else {  // the bodies on the threads, each its own rows (the same numbers on any thread count)
     F.resize(X.rows(), 3);
     const int n = size();
@@ -75,6 +78,23 @@ void BodySet::force(const Points& X, Points& F) {
       if (e) std::rethrow_exception(e);
   }
   if (contact_) contact_->add_forces(X, F);
+}
+
+// An MPI run: body b on rank b mod P (its force and energy), the others' rows zero; the sum over
+// the ranks gives every rank every row exactly (one value plus zeros).
+void BodySet::distributed_force(const Points& X, Points& F) {
+  const profile::Scope prof(profile::kShell);
+  const int n = size(), P = comm::size(), me = comm::rank();
+  F.setZero(X.rows(), 3);
+  energies_.assign(std::size_t(n), 0.0);
+  for (int b = me; b < n; b += P) {
+    Points Fb;
+    (*this)[b].structure().force(block(X, b), Fb);
+    F.middleRows(offset(b), Fb.rows()) = Fb;
+    energies_[std::size_t(b)] = (*this)[b].structure().last_energy();
+  }
+  comm::sum_in_place(F.data(), long(F.size()));
+  comm::sum_in_place(energies_.data(), long(n));
 }
 
 const Eigen::SparseMatrix<double>* BodySet::stiffness(const Points& X) {
@@ -117,6 +137,10 @@ bool BodySet::element_tensions(const Points& X, std::vector<ElementTension>& out
 
 double BodySet::last_energy() const {
   double e = 0;
+  if (!energies_.empty() && comm::size() > 1) {
+    for (double x : energies_) e += x;
+    return e;
+  }
   for (const auto& b : bodies_) e += b->structure().last_energy();
   return e;
 }

@@ -39,6 +39,8 @@ public:
 
 private:
   void index();
+  void distributed_force(const Points& X, Points& F);
+  std::vector<double> energies_;  // per body at the last force (an MPI run's, summed over the ranks)
   std::vector<std::unique_ptr<Body>> bodies_;
   std::vector<Eigen::Index> offsets_;  // size() + 1 entries
   meshes::SurfaceMesh surface_;

@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/comm.hpp"
 #include "common/error.hpp"
+#include "common/profile.hpp"
 #include "coupling/ib/ib_kernel.hpp"
 #include "coupling/ib/indicator.hpp"
 
@@ -75,17 +77,36 @@ void IBModel::set_region(const Points& X) {
                    X.col(1).maxCoeff() + ry);
 }
 
+// Eq. (49) onto the grid: the whole box, or an MPI rank's own planes (all its solve reads).
+void IBModel::spread_forces(const Points& F) {
+  if (const int* own = flow_.rank_planes()) spread(stencil_, F, f_, f_nonzero_, own[0], own[1]);
+  else spread(stencil_, F, f_, f_nonzero_);
+}
+
+// Eq. (57) at the markers; in an MPI run each rank its own markers, summed over the ranks (each
+// row is one rank's value plus zeros: exactly the serial value on every rank).
+void IBModel::interpolate_velocity(Points& U) {
+  const int* own = flow_.rank_planes();
+  if (!own) {
+    interpolate(stencil_, u_, U);
+    return;
+  }
+  interpolate_owned(stencil_, u_, U, own[0], own[1]);
+  const profile::Scope prof(profile::kSpread);
+  comm::sum_in_place(U.data(), long(U.size()));
+}
+
 void IBModel::velocity(const Points& X, double dt, Points& U) {
   set_region(X);
   update_viscosity(X);
   stencil_.build(flow_.grid(), X, "marker", kernel_);
   body_.force(X, F_);
   if (!F_.allFinite()) throw Error("elastic forces are not finite (inverted element?): the run went unstable");
-  spread(stencil_, F_, f_, f_nonzero_);
+  spread_forces(F_);
   flow_.set_force_planes(f_nonzero_.k0, f_nonzero_.k1);
   if (lambda_ != 1.0) flow_.set_warm_extrapolation(warm_extrapolation(X));
   flow_.solve(f_, dt, u_);
-  interpolate(stencil_, u_, U);
+  interpolate_velocity(U);
 }
 
 // The warm start's extrapolation in time, from the markers: r fits X - X_1 = r (X_1 - X_0) by
@@ -110,7 +131,7 @@ bool IBModel::flow_field(const Points& X, fluid::MacField& u, fluid::Field& p) {
   update_viscosity(X);
   stencil_.build(flow_.grid(), X, "marker", kernel_);
   body_.force(X, F_);
-  spread(stencil_, F_, f_, f_nonzero_);
+  spread_forces(F_);
   return flow_.field(f_, u, p);
 }
 
@@ -118,11 +139,11 @@ void IBModel::mobility(const Points& X, const Points& F, Points& U) {
   set_region(X);
   update_viscosity(X);
   stencil_.build(flow_.grid(), X, "marker", kernel_);
-  spread(stencil_, F, f_, f_nonzero_);
+  spread_forces(F);
   flow_.set_force_planes(f_nonzero_.k0, f_nonzero_.k1);
   nh_ = 0;  // (the flow's next full solve starts cold: another kind of solve)
   flow_.solve_disturbance(f_, u_);
-  interpolate(stencil_, u_, U);
+  interpolate_velocity(U);
 }
 
 double IBModel::self_mobility(const Points& X, int samples) {

@@ -50,6 +50,8 @@ public:
   const fluid::MacField& last_velocity_field() const { return u_; }
 
 private:
+  void spread_forces(const Points& F);
+  void interpolate_velocity(Points& U);
   void update_viscosity(const Points& X);
   void set_region(const Points& X);  // the flow need only be exact within the markers' kernels
   double warm_extrapolation(const Points& X);  // r for the flow's warm start; keeps X

@@ -77,6 +77,9 @@ public:
   // kernels). A steady solver may then solve on those planes only (a window), transform only those
   // rows, and leave the rest of u stale. Default: the whole field.
   virtual void set_region(double /*zmin*/, double /*zmax*/, double /*ymin*/, double /*ymax*/) {}
+  // An MPI run's solver: the cell planes [k0, k1) this rank owns (its solves read f there only, and
+  // u is valid there and on the planes its kernels reach); nullptr: one process, the whole box.
+  virtual const int* rank_planes() const { return nullptr; }
   // Committed state for checkpoints (steady solvers have none).
   virtual void save_state(std::ostream& /*os*/) const {}
   virtual void load_state(std::istream& /*is*/) {}

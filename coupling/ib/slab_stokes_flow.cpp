@@ -8,6 +8,7 @@
 #include "common/comm.hpp"
 #include "common/error.hpp"
 #include "common/profile.hpp"
+#include "common/timer.hpp"
 #ifdef CAPSFLOW_HAVE_MPI
 #include "fluid/stokes_slab.hpp"
 #endif
@@ -27,21 +28,17 @@ bool distributed_flow_available() {
 SlabStokesFlow::SlabStokesFlow(const fluid::Grid& g, double viscosity, const BackgroundFlow& background)
     : g_(g), bg_(background), slab_(std::make_unique<fluid::StokesSlab>(g, 0.0, viscosity)) {
   if (!(viscosity > 0)) throw Error("viscosity must be positive");
+  planes_[0] = slab_->k0(), planes_[1] = slab_->k1();
 }
 SlabStokesFlow::~SlabStokesFlow() = default;
 int SlabStokesFlow::planes_k0() const { return slab_->k0(); }
 int SlabStokesFlow::planes_k1() const { return slab_->k1(); }
 
-// The cell planes the kernels reaching zmin..zmax read (one plane to spare either side).
-void SlabStokesFlow::set_region(double zmin, double zmax, double, double) {
-  if (!(std::isfinite(zmin) && std::isfinite(zmax))) {  // a blown-up run: its checks stop it
-    rk0_ = 0, rk1_ = -1;
-    return;
-  }
-  rk0_ = std::max(0, int(std::floor((zmin - g_.z0()) / g_.hz)) - 2);
-  rk1_ = std::min(g_.nz, int(std::ceil((zmax - g_.z0()) / g_.hz)) + 2);
-}
+// The planes a rank reads beyond its own: the markers it owns (the first plane of their u stencil
+// is its) have stencils of up to 4 planes, the w stencil one plane lower at most.
+constexpr int kGhostPlanes = 5;
 
+// a < 0: this rank's planes and their ghosts (what its markers read); else the planes [a, b) on every rank.
 void SlabStokesFlow::run(const fluid::MacField& f, fluid::MacField& u, fluid::Field* p, bool background, int a, int b) {
   const profile::Scope prof(profile::kFluid);
   ++solves_;
@@ -53,15 +50,20 @@ void SlabStokesFlow::run(const fluid::MacField& f, fluid::MacField& u, fluid::Fi
       for (std::size_t n = std::size_t(k) * g_.plane(), e = n + g_.plane(); n < e; ++n) u.u[n] += uk;
     }
   }
-  slab_->gather(u, a, b, p);
+  const auto& sp = slab_->last_split();
+  cost_.fft += sp.fft, cost_.transpose += sp.transpose, cost_.modes += sp.modes;
+  const Timer t;
+  if (a < 0) slab_->exchange_ghosts(u, kGhostPlanes);
+  else slab_->gather(u, a, b, p);
+  cost_.gather += t.seconds();
 }
 
 void SlabStokesFlow::solve(const fluid::MacField& f, double, fluid::MacField& u) {
-  run(f, u, nullptr, true, rk0_, rk1_ < 0 ? g_.nz : rk1_);
+  run(f, u, nullptr, true, -1, -1);
 }
 
 void SlabStokesFlow::solve_disturbance(const fluid::MacField& f, fluid::MacField& u) {
-  run(f, u, nullptr, false, rk0_, rk1_ < 0 ? g_.nz : rk1_);
+  run(f, u, nullptr, false, -1, -1);
 }
 
 bool SlabStokesFlow::field(const fluid::MacField& f, fluid::MacField& u, fluid::Field& p) {
@@ -98,7 +100,6 @@ SlabStokesFlow::SlabStokesFlow(const fluid::Grid& g, double, const BackgroundFlo
 SlabStokesFlow::~SlabStokesFlow() = default;
 int SlabStokesFlow::planes_k0() const { return 0; }
 int SlabStokesFlow::planes_k1() const { return g_.nz; }
-void SlabStokesFlow::set_region(double, double, double, double) {}
 void SlabStokesFlow::run(const fluid::MacField&, fluid::MacField&, fluid::Field*, bool, int, int) {}
 void SlabStokesFlow::solve(const fluid::MacField&, double, fluid::MacField&) {}
 void SlabStokesFlow::solve_disturbance(const fluid::MacField&, fluid::MacField&) {}

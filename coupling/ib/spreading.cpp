@@ -113,8 +113,12 @@ void Stencil::build(const fluid::Grid& g, const Points& X, const char* what, Ker
 }
 
 namespace {
-void spread_impl(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate,
-                 const ForceSupport& z) {  // eq. (49)
+void interpolate(const Stencil& s, const fluid::MacField& u, Points& U, int own0, int own1);
+}  // namespace
+
+namespace {
+void spread_impl(const Stencil& s, const Points& F, fluid::MacField& f, bool accumulate, const ForceSupport& z,
+                 int p0 = 0, int p1 = std::numeric_limits<int>::max()) {  // eq. (49)
   const profile::Scope prof(profile::kSpread);
   const fluid::Grid& g = s.grid();
   if (F.rows() != s.size()) throw Error("spread: " + std::to_string(F.rows()) + " forces for " + std::to_string(s.size()) + " points");
@@ -147,6 +151,8 @@ void spread_impl(const Stencil& s, const Points& F, fluid::MacField& f, bool acc
   }
 
   auto work = [&](int kb, int ke) {
+    kb = std::max(kb, p0), ke = std::min(ke, p1);  // (an MPI rank's planes)
+    if (ke <= kb) return;
     if (!accumulate)  // zero the slab's part of the planes and rows that may be nonzero (u, v: 0..nz-1, w: 0..nz)
       for (int c = 0; c < 3; ++c) {
         const std::size_t planes = f[c].size() / g.plane();
@@ -208,7 +214,25 @@ void spread(const Stencil& s, const Points& F, fluid::MacField& f, ForceSupport&
   nonzero = {k0, k1, s.rows()[0], s.rows()[1]};
 }
 
-void interpolate(const Stencil& s, const fluid::MacField& u, Points& U) {  // eq. (57)
+void spread(const Stencil& s, const Points& F, fluid::MacField& f, ForceSupport& nonzero, int p0, int p1) {
+  spread_impl(s, F, f, false, nonzero, p0, p1);
+  const std::vector<int>& load = s.plane_load();
+  int k0 = 0, k1 = int(load.size());
+  while (k0 < k1 && load[std::size_t(k0)] == 0) ++k0;
+  while (k1 > k0 && load[std::size_t(k1 - 1)] == 0) --k1;
+  nonzero = {k0, k1, s.rows()[0], s.rows()[1]};
+}
+
+void interpolate_owned(const Stencil& s, const fluid::MacField& u, Points& U, int k0, int k1) {
+  interpolate(s, u, U, k0, k1);
+}
+
+void interpolate(const Stencil& s, const fluid::MacField& u, Points& U) {
+  interpolate(s, u, U, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+}
+
+namespace {
+void interpolate(const Stencil& s, const fluid::MacField& u, Points& U, int own0, int own1) {  // eq. (57)
   const profile::Scope prof(profile::kSpread);
   const fluid::Grid& g = s.grid();
   if (u.u.size() != g.size(fluid::Comp::U) || u.v.size() != g.size(fluid::Comp::V) ||
@@ -218,7 +242,12 @@ void interpolate(const Stencil& s, const fluid::MacField& u, Points& U) {  // eq
   U.resize(n, 3);
   const std::size_t nx = g.nx, ny = g.ny;
 #pragma omp parallel for num_threads(fluid::threads()) schedule(dynamic, 512) if (n >= kParallelMinPoints)
-  for (int I = 0; I < n; ++I)
+  for (int I = 0; I < n; ++I) {
+    const int owner = s.entry(I, 0).k0;
+    if (owner < own0 || owner >= own1) {
+      U.row(I).setZero();
+      continue;
+    }
     for (int c = 0; c < 3; ++c) {
       const Stencil::Entry& e = s.entry(I, c);
       const fluid::Field& uc = u[c];
@@ -236,6 +265,8 @@ void interpolate(const Stencil& s, const fluid::MacField& u, Points& U) {  // eq
       }
       U(I, c) = sum;  // the weights are phi's in grid units: D_h h^3 = phi phi phi
     }
+  }
 }
+}  // namespace
 
 }  // namespace capsflow::coupling

@@ -86,7 +86,12 @@ void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumula
 // (the planes and rows of f that may be nonzero) is read, then set to the stencil's planes and rows.
 // A capsule spans a few of the box's planes and rows: this saves writing the rest.
 void spread(const Stencil& s, const Points& F, fluid::MacField& f, ForceSupport& nonzero);
+// The same, writing only the planes [p0, p1) of f (u, v cells; w faces): an MPI rank's own planes.
+void spread(const Stencil& s, const Points& F, fluid::MacField& f, ForceSupport& nonzero, int p0, int p1);
 // Eq. (57): U_I = sum_x u(x) D_h(x - x_I) hx hy hz on each component.
 void interpolate(const Stencil& s, const fluid::MacField& u, Points& U);
+// The same for the points owned by the planes [k0, k1) (the first plane of their u stencil there),
+// zero rows for the others: summed over the ranks of an MPI job, every row once (exactly).
+void interpolate_owned(const Stencil& s, const fluid::MacField& u, Points& U, int k0, int k1);
 
 }  // namespace capsflow::coupling

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "common/atomic_write.hpp"
+#include "common/comm.hpp"
+#include "common/profile.hpp"
 #include "common/error.hpp"
 #include "coupling/ib/background_flow.hpp"
 #include "coupling/ib/ib_kernel.hpp"
@@ -50,7 +52,7 @@ public:
   void describe(nlohmann::json& j) const override;
   std::string header() const override;
   void before_checkpoint() override;
-  void cost(nlohmann::json& c) const override { c["uniform_solves_this_process"] = flow_->uniform_solves(); }
+  void cost(nlohmann::json& c) const override;
   const fluid::Grid* flow_field(const Points& X, fluid::MacField& u, fluid::Field& p) override;
 
 private:
@@ -164,6 +166,24 @@ const fluid::Grid* IBPhysics::flow_field(const Points& X, fluid::MacField& u, fl
 
 void IBPhysics::before_checkpoint() {
   if (measure_) write_atomic(wisdom_.string(), fluid::fftw_wisdom());  // (before the checkpoint it serves)
+}
+
+// An MPI run adds the ranks, their planes and the split of the run's time (the largest over the ranks).
+void IBPhysics::cost(nlohmann::json& c) const {
+  c["uniform_solves_this_process"] = flow_->uniform_solves();
+  const auto* slab = dynamic_cast<const SlabStokesFlow*>(flow_.get());
+  if (!slab) return;
+  nlohmann::json m;
+  m["ranks"] = comm::size();
+  m["planes_of_rank_0"] = {slab->planes_k0(), slab->planes_k1()};
+  const profile::Totals t = profile::totals();
+  for (int p = 0; p < profile::kPhases; ++p) m["max_over_ranks"][std::string(profile::name(p)) + "_s"] = comm::max(t.seconds[p]);
+  const SlabStokesFlow::Cost& k = slab->cost();
+  m["max_over_ranks"]["fluid_fft_s"] = comm::max(k.fft);
+  m["max_over_ranks"]["fluid_transpose_s"] = comm::max(k.transpose);
+  m["max_over_ranks"]["fluid_modes_s"] = comm::max(k.modes);
+  m["max_over_ranks"]["fluid_gather_s"] = comm::max(k.gather);
+  c["mpi"] = m;
 }
 
 void IBPhysics::describe(nlohmann::json& j) const {

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "common/comm.hpp"
 #include "common/error.hpp"
 #include "coupling/run/simulation_parts.hpp"
 
@@ -98,6 +99,7 @@ nlohmann::json Simulation::Parts::run() {
     throw Error(f.message + "; " + f.hint + where + std::to_string(last_checkpoint_t) + ") in " + ckpt_path +
                 ", the failure in " + dir + "/summary.json");
   } catch (const Error& e) {  // e.g. a factorisation that failed: the run still says what happened
+    if (comm::size() > 1) throw;  // (possibly on this rank alone: the job ends; the last checkpoint stays)
     const StepFailure f{"error", e.what(), "see the message", true};
     checkpoint();
     summary("failed", &f);

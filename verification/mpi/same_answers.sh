@@ -33,6 +33,8 @@ run sphere_serial serial "$S/sphere_nh_G0.1.toml" "${small[@]}"
 run sphere_serial_nowindow serial "$S/sphere_nh_G0.1.toml" "${small[@]}" --set flow.window=false
 run sphere_np1 np1 "$S/sphere_nh_G0.1.toml" "${small[@]}"
 run sphere_np2 np2 "$S/sphere_nh_G0.1.toml" "${small[@]}"
+run sphere_np3 np3 "$S/sphere_nh_G0.1.toml" "${small[@]}"
+run two_np3 np3 "$S/two_capsules_shear.toml" "${two[@]}"
 run two_serial_nowindow serial "$S/two_capsules_shear.toml" "${two[@]}" --set flow.window=false
 run two_np2 np2 "$S/two_capsules_shear.toml" "${two[@]}"
 run channel_serial_nowindow serial "$S/channel_offcentre.toml" "${chan[@]}" --set flow.window=false

@@ -1,0 +1,59 @@
+"""Tables of the scaling runs (scaling.sh): median wall time per fluid solve and the split per
+phase (largest over the ranks), speed-up and efficiency. Writes scaling.csv and scaling.json."""
+import csv
+import json
+import statistics
+import sys
+from pathlib import Path
+
+out = Path(sys.argv[1])
+PHASES = ["fluid_fft", "fluid_modes", "fluid_transpose", "fluid_gather", "shell", "spread_interp", "contact",
+          "diagnostics", "io"]
+
+
+def load(label):
+    s = json.loads((out / "runs" / label / "summary.json").read_text())
+    c = s["cost"]
+    m = c["mpi"]["max_over_ranks"]
+    row = {"wall_s": c["wall_seconds"], "solves": c["fluid_solves"]}
+    row.update({p: m[p + "_s"] for p in PHASES})
+    row["markers"] = sum(b.get("markers", 0) for b in s.get("bodies", [])) if s.get("bodies") else None
+    row["grid"] = s.get("grid_cells") or s.get("physics", {}).get("grid_cells")
+    return row
+
+
+runs = sorted((out / "runs").glob("*_r*"))
+groups = {}
+for d in runs:
+    if not d.is_dir():
+        continue
+    case, rep = d.name.rsplit("_r", 1)
+    groups.setdefault(case, []).append(load(d.name))
+rows = []
+for case, reps in sorted(groups.items()):
+    name, P = case.rsplit("_np", 1)
+    med = {k: statistics.median(r[k] for r in reps) for k in ["wall_s"] + PHASES}
+    solves = reps[0]["solves"]
+    row = {"case": name, "ranks": int(P), "repeats": len(reps), "wall_s": med["wall_s"],
+           "wall_per_solve_ms": 1e3 * med["wall_s"] / solves}
+    row.update({p + "_s": med[p] for p in PHASES})
+    rows.append(row)
+by = {(r["case"], r["ranks"]): r for r in rows}
+for r in rows:
+    one = by.get((r["case"], 1))
+    if one:
+        r["speedup"] = one["wall_s"] / r["wall_s"]
+        weak = r["case"].startswith("weak")
+        r["efficiency"] = r["speedup"] if weak else r["speedup"] / r["ranks"]  # weak: T1 / TP
+with open(out / "scaling.csv", "w", newline="") as f:
+    w = csv.DictWriter(f, fieldnames=list(rows[0]))
+    w.writeheader()
+    w.writerows(rows)
+(out / "scaling.json").write_text(json.dumps({"rows": rows}, indent=2) + "\n")
+hdr = ["case", "P", "wall s", "ms/solve", "speed-up", "eff."] + [p.replace("fluid_", "") for p in PHASES]
+print(" ".join(f"{h:>11s}" for h in hdr))
+for r in rows:
+    vals = [r["case"], str(r["ranks"]), f"{r['wall_s']:.3f}", f"{r['wall_per_solve_ms']:.1f}",
+            f"{r.get('speedup', float('nan')):.2f}", f"{r.get('efficiency', float('nan')):.2f}"]
+    vals += [f"{r[p + '_s']:.3f}" for p in PHASES]
+    print(" ".join(f"{v:>11s}" for v in vals))
