@@ -1,8 +1,10 @@
 #include "common/comm.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <thread>
 
 #ifdef CAPSFLOW_HAVE_MPI
 #include <mpi.h>
@@ -79,6 +81,8 @@ void barrier() {
 }
 
 void abort(int code, const std::string& message) {
+  // Rank 0 first: when every rank fails alike (a bad scene), its message and abort are the only ones.
+  if (g_rank != 0) std::this_thread::sleep_for(std::chrono::seconds(2));
   std::fprintf(stderr, "capsflow (rank %d of %d): %s\n", g_rank, g_size, message.c_str());
   std::fflush(stderr);
 #ifdef CAPSFLOW_HAVE_MPI

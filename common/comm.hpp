@@ -17,7 +17,8 @@ int rank();     // 0 when not active
 int size();     // 1 when not active
 inline bool root() { return rank() == 0; }
 void barrier();
-// Ends every rank of the job with `code` after printing `message` (rank-prefixed) on this rank's stderr.
+// Ends every rank of the job with `code` after printing `message` (rank-prefixed) on this rank's
+// stderr; ranks other than 0 wait 2 s first (if rank 0 fails too, its abort ends them).
 [[noreturn]] void abort(int code, const std::string& message);
 // The largest / the sum over the ranks (a no-op when not active).
 double max(double x);

@@ -117,9 +117,14 @@ void IBPhysics::plans(const Scene& s, const RunContext& ctx) {
 
 // What an MPI run (distributed exact Stokes solve) covers so far: Stokes flow at lambda = 1.
 void check_distributed(const Scene& s) {
-  if (s.flow.Re > 0) throw Error(s.source, 0, "flow.Re = " + std::to_string(s.flow.Re) + ": MPI runs are Stokes flow only (flow.Re = 0) in this version");
+  auto num = [](double x) {
+    std::ostringstream o;
+    o << x;
+    return o.str();
+  };
+  if (s.flow.Re > 0) throw Error(s.source, 0, "flow.Re = " + num(s.flow.Re) + ": MPI runs are Stokes flow only (flow.Re = 0) in this version");
   if (s.flow.lambda != 1.0)
-    throw Error(s.source, 0, "flow.lambda = " + std::to_string(s.flow.lambda) + ": MPI runs take lambda = 1 only in this version");
+    throw Error(s.source, 0, "flow.lambda = " + num(s.flow.lambda) + ": MPI runs take lambda = 1 only in this version");
   if (s.output.format != "vtk") throw Error(s.source, 0, "output.format = \"" + s.output.format + "\": MPI runs write VTK only in this version");
 }
 
