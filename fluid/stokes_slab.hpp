@@ -24,6 +24,7 @@ public:
   StokesSlab(const StokesSlab&) = delete;
   StokesSlab& operator=(const StokesSlab&) = delete;
 
+  void set_coefficients(double alpha, double beta) { alpha_ = alpha, beta_ = beta; }  // (nothing stored per mode)
   int k0() const { return k0_; }  // this rank's cell planes [k0, k1)
   int k1() const { return k1_; }
   int m0() const { return m0_; }  // this rank's spectral rows [m0, m1)

@@ -15,10 +15,16 @@
 
 namespace capsflow::fluid {
 
+class StokesSlab;
+
 class UnsteadyStokes {
 public:
+  // distributed: the uniform-viscosity solve by StokesSlab over the ranks of an MPI run, the
+  // velocity and pressure gathered to every rank after each step (the state stays whole on every
+  // rank, so the step is the serial one, bit for bit); MPI builds only.
   UnsteadyStokes(const Grid& g, const FlowParams& prm, double theta = 0.5, const KrylovOptions& kopt = {},
-                 bool measure = true);
+                 bool measure = true, bool distributed = false);
+  ~UnsteadyStokes();
   // Variable viscosity (copied; call again when it changes); nullptr: uniform mu (FFT path).
   void set_viscosity(const Field* mu);
   void step(const MacField& f, double dt);
@@ -49,6 +55,7 @@ private:
   double theta_;
   Walls walls_;
   StokesFFT fft_;
+  std::unique_ptr<StokesSlab> slab_;
   std::unique_ptr<StokesVarMu> varmu_;
   KrylovOptions kopt_;
   bool varmu_on_ = false;

@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include "common/error.hpp"
+#include "coupling/ib/slab_stokes_flow.hpp"
 
 namespace capsflow::coupling {
 
@@ -86,7 +87,7 @@ template class SteppedFlow<fluid::ProjectionADI>;
 std::unique_ptr<FlowSolver> make_unsteady_flow(const fluid::Grid& g, double Re, const BackgroundFlow& background) {
   return std::make_unique<UnsteadyFlow>(
       g, std::make_unique<fluid::UnsteadyStokes>(g, params(Re, background.shear_rate()), Re < 1.0 ? 1.0 : 0.5, fluid::KrylovOptions{},
-                                                 false),
+                                                 false, distributed_flow_available()),
       background);
 }
 

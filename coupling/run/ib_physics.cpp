@@ -122,7 +122,8 @@ void check_distributed(const Scene& s) {
     o << x;
     return o.str();
   };
-  if (s.flow.Re > 0) throw Error(s.source, 0, "flow.Re = " + num(s.flow.Re) + ": MPI runs are Stokes flow only (flow.Re = 0) in this version");
+  if (s.flow.Re > 0 && s.flow.scheme == "paper")
+    throw Error(s.source, 0, "flow.scheme = \"paper\": MPI runs at flow.Re > 0 take the fast scheme only in this version");
   if (s.flow.lambda != 1.0)
     throw Error(s.source, 0, "flow.lambda = " + num(s.flow.lambda) + ": MPI runs take lambda = 1 only in this version");
   if (s.output.format != "vtk") throw Error(s.source, 0, "output.format = \"" + s.output.format + "\": MPI runs write VTK only in this version");
@@ -134,8 +135,8 @@ void IBPhysics::make_flow(const Scene& s) {
   if (s.flow.Re > 0 && (w.u_bottom != sym.u_bottom || w.u_top != sym.u_top))
     throw Error("flow.background = \"" + background_->name() +
                 "\": the time-stepping flow solvers (flow.Re > 0) take simple shear between the walls only");
-  if (distributed_flow_available()) {
-    check_distributed(s);
+  if (distributed_flow_available()) check_distributed(s);
+  if (distributed_flow_available() && s.flow.Re == 0) {
     flow_ = std::make_unique<SlabStokesFlow>(grid_, mu, *background_);
   } else if (s.flow.scheme == "paper" && s.flow.Re > 0) {
     flow_ = make_paper_flow(grid_, s.flow.Re, *background_);

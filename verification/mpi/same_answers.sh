@@ -39,6 +39,16 @@ run two_serial_nowindow serial "$S/two_capsules_shear.toml" "${two[@]}" --set fl
 run two_np2 np2 "$S/two_capsules_shear.toml" "${two[@]}"
 run channel_serial_nowindow serial "$S/channel_offcentre.toml" "${chan[@]}" --set flow.window=false
 run channel_np2 np2 "$S/channel_offcentre.toml" "${chan[@]}"
+# finite Re (the fast scheme), and its resume across rank counts (the flow's state in the checkpoint)
+re=(--set flow.n=32 --set capsule.refine=2 --set time.t_end=1 --set flow.Re=0.05)
+run re_serial serial "$S/sphere_nh_G0.1.toml" "${re[@]}"
+run re_np2 np2 "$S/sphere_nh_G0.1.toml" "${re[@]}"
+run re_restart_np2_np2 np2 "$S/sphere_nh_G0.1.toml" "${re[@]}" --stop-at 0.5
+resume re_restart_np2_np2 np2
+run re_restart_np2_np1 np2 "$S/sphere_nh_G0.1.toml" "${re[@]}" --stop-at 0.5
+resume re_restart_np2_np1 np1
+run re_restart_np2_serial np2 "$S/sphere_nh_G0.1.toml" "${re[@]}" --stop-at 0.5
+resume re_restart_np2_serial serial
 # stopped at t = 1 (the step before it is cut to end there) and resumed: on the same 2 ranks (the
 # reference), on 1 rank, serially; and a serial run stopped and resumed the same way
 run restart_np2_np2 np2 "$S/sphere_nh_G0.1.toml" "${small[@]}" --stop-at 1
