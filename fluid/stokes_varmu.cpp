@@ -7,6 +7,13 @@
 
 #include "common/error.hpp"
 #include "fluid/gmres_cycle.hpp"
+#ifdef CAPSFLOW_HAVE_MPI
+#include "fluid/stokes_slab.hpp"
+#else
+namespace capsflow::fluid {
+class StokesSlab {};  // (a build without MPI never makes one)
+}  // namespace capsflow::fluid
+#endif
 
 namespace capsflow::fluid {
 
@@ -89,6 +96,28 @@ void StokesVarMu::precond(const double* r, double* z) {
   unpack(r, tr_, tq_);
   pre_.solve(tr_, tu_, tp_, Walls{}, &tq_);
   pack(tu_, tp_, z);
+}
+
+StokesVarMu::~StokesVarMu() = default;
+
+void StokesVarMu::distribute() {
+#ifdef CAPSFLOW_HAVE_MPI
+  if (opt_.method != KrylovOptions::Method::Local) throw Error("StokesVarMu: a distributed solve takes the Local method only");
+  slab_ = std::make_unique<StokesSlab>(g_, alpha_, beta_ * mu_ref_);
+  windowed_ = false;
+#else
+  throw Error("StokesVarMu: a distributed solve needs a build with MPI");
+#endif
+}
+
+void StokesVarMu::slab_solve(const MacField& src, MacField& u, Field& p, const Walls& walls) {
+#ifdef CAPSFLOW_HAVE_MPI
+  slab_->set_coefficients(alpha_, beta_ * mu_ref_);
+  slab_->solve(src, u, &p, walls);
+  slab_->gather(u, 0, g_.nz, &p);
+#else
+  (void)src, (void)u, (void)p, (void)walls;
+#endif
 }
 
 KrylovReport StokesVarMu::solve(const MacField& f, MacField& u, Field& p, const Walls& walls, bool guess) {

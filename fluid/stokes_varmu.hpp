@@ -59,9 +59,15 @@ struct KrylovReport {
   bool converged = false;
 };
 
+class StokesSlab;
+
 class StokesVarMu {
 public:
   StokesVarMu(const Grid& g, double alpha, double beta, const KrylovOptions& opt = {}, bool measure = true);
+  ~StokesVarMu();
+  // An MPI run (Local method): every uniform solve by StokesSlab over the ranks, whole box, its
+  // result gathered to every rank (so the iterations are the serial whole-box ones, bit for bit).
+  void distribute();
   void set_coefficients(double alpha, double beta);
   void set_viscosity(const Field& mu);  // cell-centred; picks mu_ref, refactorises if it changed
   // Local: mu differs from mu_ref only on the cell planes [k0, k1) (the previous field: on its own
@@ -124,6 +130,7 @@ private:
   void defect(const MacField& u, const Field& p, const Walls& walls, Eigen::VectorXd& out) const;  // N on E
   void scale_pressure(Field& p) const;                                       // p = s pi
   // A_ref, window or box; src vanishing off the planes [sk0, sk1) (if sk0 < sk1: see StokesWindow::solve)
+  void slab_solve(const MacField& src, MacField& u, Field& p, const Walls& walls);
   void uniform_solve(const MacField& src, MacField& u, Field& p, const Walls& walls, int sk0 = 0, int sk1 = 0, bool rows = false);
   void choose_window();
   KrylovReport solve_gmres(const MacField& f, MacField& u, Field& p, const Walls& walls, bool guess);
@@ -165,6 +172,7 @@ private:
   int prev_k0_ = 0, prev_k1_ = 0;                   // planes the previous solution is valid on
   int prev2_k0_ = 0, prev2_k1_ = 0;                 // and the one before it
   bool windowed_ = false;
+  std::unique_ptr<StokesSlab> slab_;  // an MPI run's uniform solves
   std::unique_ptr<StokesWindow> win_;
   Eigen::MatrixXd Vl_;                     // local Krylov basis
 };

@@ -127,7 +127,7 @@ void StokesVarMu::set_output_window(int k0, int k1) {
 // mode, ~0.5 window solve; a spare plane on either side cost more in every solve than that).
 void StokesVarMu::choose_window() {
   const int nz = g_.nz;
-  if (alpha_ != 0 || out_k1_ <= out_k0_) {
+  if (slab_ || alpha_ != 0 || out_k1_ <= out_k0_) {
     windowed_ = false;
     return;
   }
@@ -149,6 +149,7 @@ void StokesVarMu::choose_window() {
 }
 
 void StokesVarMu::uniform_solve(const MacField& src, MacField& u, Field& p, const Walls& walls, int sk0, int sk1, bool rows) {
+  if (slab_) return slab_solve(src, u, p, walls);
   if (!windowed_) return pre_.solve(src, u, p, walls);
   win_->solve(src, u, p, sk0, sk1, rows);
   if (walls.u_bottom != 0 || walls.u_top != 0) {  // + the Couette flow of the walls (exact for f = 0)

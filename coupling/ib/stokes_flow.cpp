@@ -24,6 +24,7 @@ bool SteadyStokesFlow::set_viscosity(const fluid::Field* mu) {
     fluid::KrylovOptions ko;
     ko.tol = rtol_;
     varmu_ = std::make_unique<fluid::StokesVarMu>(g_, 0.0, 1.0, ko, false);
+    if (distributed_) varmu_->distribute();
   }
   varmu_->set_output_window(wk0_, wk1_);
   if (mk1_ > mk0_) varmu_->set_viscosity(*mu, mk0_, mk1_);

@@ -24,6 +24,8 @@ public:
   // measure = false (FFTW_ESTIMATE) keeps runs bitwise reproducible across processes (resume).
   SteadyStokesFlow(const fluid::Grid& g, double viscosity, const BackgroundFlow& background, bool measure = false);
   void use_window(bool on) { use_window_ = on; }  // off: every solve on the whole box
+  // An MPI run: the variable-viscosity solve's uniform solves distributed (whole box, no window).
+  void distribute() { distributed_ = true, use_window_ = false; }
   // Makes the FFT plans of every solve this flow may run (the window's too), now rather than at
   // its first use: with measured plans, a checkpoint's wisdom then holds all of them.
   void make_plans();
@@ -69,7 +71,7 @@ private:
   int warm_ = -1;  // kind of solve the warm state belongs to (1: full, 0: disturbance, -1: none)
   int wk0_ = 0, wk1_ = 0;                    // window of cell planes (wk1_ = 0: none)
   int ry0_ = 0, ry1_ = 0;                    // cyclic range of rows of the window solves (ry1_ = 0: all)
-  bool use_window_ = true, use_warm_ = true;
+  bool use_window_ = true, use_warm_ = true, distributed_ = false;
   int mk0_ = 0, mk1_ = -1;  // planes of the next viscosity field (-1: the whole box)
   int fk0_ = 0, fk1_ = 0;   // planes of the next force field (fk1_ <= fk0_: unknown, scanned)
   std::unique_ptr<fluid::StokesWindow> win_;  // lambda = 1 solves on the window

@@ -124,8 +124,8 @@ void check_distributed(const Scene& s) {
   };
   if (s.flow.Re > 0 && s.flow.scheme == "paper")
     throw Error(s.source, 0, "flow.scheme = \"paper\": MPI runs at flow.Re > 0 take the fast scheme only in this version");
-  if (s.flow.lambda != 1.0)
-    throw Error(s.source, 0, "flow.lambda = " + num(s.flow.lambda) + ": MPI runs take lambda = 1 only in this version");
+  if (s.flow.lambda != 1.0 && s.flow.Re > 0)
+    throw Error(s.source, 0, "flow.lambda = " + num(s.flow.lambda) + " with flow.Re > 0: MPI runs take a viscosity contrast in Stokes flow only in this version");
   if (s.output.format != "vtk") throw Error(s.source, 0, "output.format = \"" + s.output.format + "\": MPI runs write VTK only in this version");
 }
 
@@ -136,8 +136,13 @@ void IBPhysics::make_flow(const Scene& s) {
     throw Error("flow.background = \"" + background_->name() +
                 "\": the time-stepping flow solvers (flow.Re > 0) take simple shear between the walls only");
   if (distributed_flow_available()) check_distributed(s);
-  if (distributed_flow_available() && s.flow.Re == 0) {
+  if (distributed_flow_available() && s.flow.Re == 0 && s.flow.lambda == 1.0) {
     flow_ = std::make_unique<SlabStokesFlow>(grid_, mu, *background_);
+  } else if (distributed_flow_available() && s.flow.Re == 0) {  // a contrast: the Krylov solve's uniform solves distributed
+    auto steady = std::make_unique<SteadyStokesFlow>(grid_, mu, *background_, false);
+    steady->distribute();
+    steady->use_warm_start(s.flow.viscous_warm);
+    flow_ = std::move(steady);
   } else if (s.flow.scheme == "paper" && s.flow.Re > 0) {
     flow_ = make_paper_flow(grid_, s.flow.Re, *background_);
   } else if (s.flow.Re > 0) {
@@ -154,11 +159,12 @@ void IBPhysics::make_flow(const Scene& s) {
 const fluid::Grid* IBPhysics::flow_field(const Points& X, fluid::MacField& u, fluid::Field& p) {
   if (scene_.flow.Re > 0) return flow_->field(fluid::MacField(grid_), u, p) ? &grid_ : nullptr;  // (the committed state)
   if (!probe_) {
-    if (distributed_flow_available()) {
+    if (distributed_flow_available() && scene_.flow.lambda == 1.0) {
       probe_flow_ = std::make_unique<SlabStokesFlow>(grid_, 1.0, *background_);
     } else {
       auto steady = std::make_unique<SteadyStokesFlow>(grid_, 1.0, *background_, false);
       steady->use_window(false);
+      if (distributed_flow_available()) steady->distribute();
       probe_flow_ = std::move(steady);
     }
     probe_ = std::make_unique<IBModel>(bodies_, *probe_flow_);

@@ -44,6 +44,8 @@ cases = [
     ("two_np2", "two_serial_nowindow", "two capsules, 2 ranks vs serial whole-box", 0.0),
     ("two_np3", "two_serial_nowindow", "two capsules, 3 ranks vs serial whole-box", 0.0),
     ("channel_np2", "channel_serial_nowindow", "channel (Poiseuille), 2 ranks vs serial whole-box", 0.0),
+    ("l5_np2", "l5_serial_nowindow", "lambda = 5, 2 ranks vs serial whole-box", 0.0),
+    ("l5_np2", "l5_serial", "lambda = 5, 2 ranks vs serial default (window solve)", 1e-10),
     ("re_np2", "re_serial", "Re = 0.05 (fast scheme), 2 ranks vs serial", 0.0),
     ("re_restart_np2_np1", "re_restart_np2_np2", "Re = 0.05, stopped on 2 ranks, resumed on 1 vs on 2", 0.0),
     ("re_restart_np2_serial", "re_restart_np2_np2", "Re = 0.05, stopped on 2 ranks, resumed serially", 0.0),

@@ -39,6 +39,11 @@ run two_serial_nowindow serial "$S/two_capsules_shear.toml" "${two[@]}" --set fl
 run two_np2 np2 "$S/two_capsules_shear.toml" "${two[@]}"
 run channel_serial_nowindow serial "$S/channel_offcentre.toml" "${chan[@]}" --set flow.window=false
 run channel_np2 np2 "$S/channel_offcentre.toml" "${chan[@]}"
+# a viscosity contrast (Stokes flow): the Krylov solve's uniform solves on the ranks
+l5=(--set flow.n=32 --set capsule.refine=2 --set time.t_end=1 --set flow.lambda=5)
+run l5_serial_nowindow serial "$S/sphere_nh_G0.1.toml" "${l5[@]}" --set flow.window=false
+run l5_serial serial "$S/sphere_nh_G0.1.toml" "${l5[@]}"
+run l5_np2 np2 "$S/sphere_nh_G0.1.toml" "${l5[@]}"
 # finite Re (the fast scheme), and its resume across rank counts (the flow's state in the checkpoint)
 re=(--set flow.n=32 --set capsule.refine=2 --set time.t_end=1 --set flow.Re=0.05)
 run re_serial serial "$S/sphere_nh_G0.1.toml" "${re[@]}"
