@@ -126,7 +126,6 @@ void check_distributed(const Scene& s) {
     throw Error(s.source, 0, "flow.scheme = \"paper\": MPI runs at flow.Re > 0 take the fast scheme only in this version");
   if (s.flow.lambda != 1.0 && s.flow.Re > 0)
     throw Error(s.source, 0, "flow.lambda = " + num(s.flow.lambda) + " with flow.Re > 0: MPI runs take a viscosity contrast in Stokes flow only in this version");
-  if (s.output.format != "vtk") throw Error(s.source, 0, "output.format = \"" + s.output.format + "\": MPI runs write VTK only in this version");
 }
 
 void IBPhysics::make_flow(const Scene& s) {

@@ -73,7 +73,7 @@ void Simulation::Parts::build(const PhysicsFactory& make_physics) {
     for (RunChecks& rc : checks) rc.set_min_gap(scene.checks.min_gap * ct->settings().range / scene.flow.contact_range);
   const std::string& format = scene.output.format;
   if (format != "hdf5") snapshots = std::make_unique<Snapshots>(dir, opt.resume);
-  if (format != "vtk") hdf5 = make_hdf5_snapshots(dir, opt.resume);
+  if (format != "vtk" && comm::root()) hdf5 = make_hdf5_snapshots(dir, opt.resume);  // (an MPI job: rank 0 writes)
   progress = std::make_unique<Progress>(opt.progress);
   vtk_stride = scene.time.vtk_every > 0 ? std::lround(scene.time.vtk_every / scene.time.output_every) : 0;
   flow_stride = scene.time.flow_every > 0 ? std::lround(scene.time.flow_every / scene.time.output_every) : 0;

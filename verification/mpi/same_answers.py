@@ -53,6 +53,27 @@ cases = [
     ("restart_serial_serial", "restart_np2_np2", "the same stop and resume, serial whole-box vs 2 ranks", 0.0),
     ("restart_np2_serial", "restart_np2_np2", "stopped on 2 ranks, resumed serially (window solve)", 1e-10),
 ]
+def h5_difference(a, b):
+    """Largest difference over every dataset of the two runs' run.h5 (None if a dataset is missing)."""
+    import h5py
+    import numpy as np
+
+    def walk(group, acc, path=""):
+        for k in group:
+            o = group[k]
+            if isinstance(o, h5py.Dataset):
+                acc[path + "/" + k] = o[()]
+            else:
+                walk(o, acc, path + "/" + k)
+        return acc
+
+    with h5py.File(out / a / "run.h5", "r") as fa, h5py.File(out / b / "run.h5", "r") as fb:
+        A, B = walk(fa, {}), walk(fb, {})
+    if set(A) != set(B):
+        return None
+    return max(float(np.max(np.abs(A[k] - B[k]))) if A[k].size else 0.0 for k in A)
+
+
 rows, ok = [], True
 print(f"{'comparison':58s} {'D_xz':>20s} {'max |diff| final':>17s} {'allowed':>8s}  verdict")
 for run, ref, what, tol in cases:
@@ -62,6 +83,13 @@ for run, ref, what, tol in cases:
     rows.append({"comparison": what, "run": run, "reference": ref, "D_xz": Da, "D_xz_reference": Db,
                  "max_abs_diff": d, "allowed": tol, "pass": good})
     print(f"{what:58s} {Da:20.16f} {d:17.3e} {tol:8.0e}  {'ok' if good else 'FAILED'}")
+d = h5_difference("h5_np2", "h5_serial_nowindow")
+good = d is not None and d == 0.0
+ok = ok and good
+rows.append({"comparison": "run.h5 (surfaces and flow fields), 2 ranks vs serial whole-box", "run": "h5_np2",
+             "reference": "h5_serial_nowindow", "D_xz": None, "D_xz_reference": None, "max_abs_diff": d,
+             "allowed": 0.0, "pass": good})
+print(f"{rows[-1]['comparison']:58s} {'':20s} {d if d is not None else float('nan'):17.3e} {0.0:8.0e}  {'ok' if good else 'FAILED'}")
 with open(out / "same_answers.csv", "w", newline="") as f:
     w = csv.DictWriter(f, fieldnames=list(rows[0]))
     w.writeheader()

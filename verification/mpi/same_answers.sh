@@ -44,6 +44,10 @@ l5=(--set flow.n=32 --set capsule.refine=2 --set time.t_end=1 --set flow.lambda=
 run l5_serial_nowindow serial "$S/sphere_nh_G0.1.toml" "${l5[@]}" --set flow.window=false
 run l5_serial serial "$S/sphere_nh_G0.1.toml" "${l5[@]}"
 run l5_np2 np2 "$S/sphere_nh_G0.1.toml" "${l5[@]}"
+# snapshots as HDF5 with the flow field (written by rank 0, the flow gathered from the ranks)
+h5=(--set flow.n=32 --set capsule.refine=2 --set time.t_end=1 --set output.format="both" --set time.flow_every=5)
+run h5_serial_nowindow serial "$S/sphere_nh_G0.1.toml" "${h5[@]}" --set flow.window=false
+run h5_np2 np2 "$S/sphere_nh_G0.1.toml" "${h5[@]}"
 # finite Re (the fast scheme), and its resume across rank counts (the flow's state in the checkpoint)
 re=(--set flow.n=32 --set capsule.refine=2 --set time.t_end=1 --set flow.Re=0.05)
 run re_serial serial "$S/sphere_nh_G0.1.toml" "${re[@]}"
