@@ -7,7 +7,7 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 build="${1:-$root/build}"
-out="${2:-$root/out/mpi/same_answers}"
+out="${2:-${VERIFICATION_OUT:-$root/out/verification}/mpi/same_answers}"
 cf="$build/apps/capsflow"
 mpirun_=(mpirun --allow-run-as-root --oversubscribe)
 mkdir -p "$out"

@@ -11,7 +11,7 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 build="${1:-$root/build}"
-out="${2:-$root/out/mpi/scaling}"
+out="${2:-${VERIFICATION_OUT:-$root/out/verification}/mpi/scaling}"
 cf="$build/apps/capsflow"
 repeats=${REPEATS:-3}
 ranks=${RANKS:-"1 2"}
