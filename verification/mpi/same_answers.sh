@@ -39,6 +39,14 @@ run two_serial_nowindow serial "$S/two_capsules_shear.toml" "${two[@]}" --set fl
 run two_np2 np2 "$S/two_capsules_shear.toml" "${two[@]}"
 run channel_serial_nowindow serial "$S/channel_offcentre.toml" "${chan[@]}" --set flow.window=false
 run channel_np2 np2 "$S/channel_offcentre.toml" "${chan[@]}"
+# other integrators and the subdivision element (t = 1)
+one=(--set flow.n=32 --set capsule.refine=2 --set time.t_end=1)
+for v in rkc jfnk; do
+  run ${v}_serial_nowindow serial "$S/sphere_nh_G0.1.toml" "${one[@]}" --set time.integrator=\"$v\" --set flow.window=false
+  run ${v}_np2 np2 "$S/sphere_nh_G0.1.toml" "${one[@]}" --set time.integrator=\"$v\"
+done
+run c1_serial_nowindow serial "$S/sphere_nh_G0.1.toml" "${one[@]}" --set shell.element=\"subdivision\" --set flow.window=false
+run c1_np2 np2 "$S/sphere_nh_G0.1.toml" "${one[@]}" --set shell.element=\"subdivision\"
 # a viscosity contrast (Stokes flow): the Krylov solve's uniform solves on the ranks
 l5=(--set flow.n=32 --set capsule.refine=2 --set time.t_end=1 --set flow.lambda=5)
 run l5_serial_nowindow serial "$S/sphere_nh_G0.1.toml" "${l5[@]}" --set flow.window=false
