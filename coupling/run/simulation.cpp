@@ -63,7 +63,9 @@ void Simulation::Parts::start() {
 void Simulation::Parts::loop(double t_stop) {
   bool finished = ctl->finished(t_stop);
   while (!finished) {
-    if (g_stop || stop_requested || (opt.stop_after_steps >= 0 && steps_this_run >= opt.stop_after_steps)) {
+    bool stop = g_stop || stop_requested || (opt.stop_after_steps >= 0 && steps_this_run >= opt.stop_after_steps);
+    if (comm::size() > 1) stop = comm::max(stop ? 1.0 : 0.0) > 0;  // (an interrupt seen by any rank stops all at this step)
+    if (stop) {
       interrupted = true;
       return;
     }
