@@ -53,10 +53,13 @@ StokesSlab::StokesSlab(const Grid& g, double alpha, double beta)
     std::lock_guard<std::mutex> lock(fftw_planner_mutex());
     double* a = reinterpret_cast<double*>(slab_[0].data());
     double* b = reinterpret_cast<double*>(cols_[0].data());
+    // Transposed layouts on the rows' side ([k][my - m0][mx]: no local transposition), the input as
+    // scratch, measured plans (a transpose only moves numbers: any plan gives the same bits).
+    const unsigned flags = FFTW_MEASURE | FFTW_DESTROY_INPUT;
     fwd_ = fftw_mpi_plan_many_transpose(g.nz, g.ny, howmany, FFTW_MPI_DEFAULT_BLOCK, FFTW_MPI_DEFAULT_BLOCK, a, b,
-                                        MPI_COMM_WORLD, FFTW_ESTIMATE);
+                                        MPI_COMM_WORLD, flags | FFTW_MPI_TRANSPOSED_OUT);
     bwd_ = fftw_mpi_plan_many_transpose(g.ny, g.nz, howmany, FFTW_MPI_DEFAULT_BLOCK, FFTW_MPI_DEFAULT_BLOCK, b, a,
-                                        MPI_COMM_WORLD, FFTW_ESTIMATE);
+                                        MPI_COMM_WORLD, flags | FFTW_MPI_TRANSPOSED_IN);
   }
   if (!fwd_ || !bwd_) throw Error("StokesSlab: FFTW-MPI could not plan the transposes");
   fft_ = std::make_unique<PlaneFFT>(g, k1_ - k0_, false, false, kChunk);
@@ -95,20 +98,20 @@ void StokesSlab::transform_forward(const MacField& f) {
   split_.transpose += t.seconds();
 }
 
-// The rows [m0, m1), each a whole z-column of modes: as StokesFFT's row pairs, row by row
+// The rows [m0, m1), each with its whole z-column of modes: as StokesFFT's row pairs, row by row
 // (the factors of row my are those of its key min(my, ny - my), as StokesFFT shares them).
 void StokesSlab::solve_modes(const Walls& walls, double s) {
   const Grid& g = g_;
   const int nz = g.nz, ny = g.ny;
   const modes::Bands bands{nz,          nxh_,        1 / g.hz,    kx2_.data(), b0_.data(), b1_.data(),
                            b2_.data(),  dxr_.data(), dxs_.data(), gxr_.data(), gxs_.data()};
-  const std::size_t col = std::size_t(nz) * nxh_, stride = 2 * std::size_t(nxh_);  // (stride in doubles)
-  auto base = [&](CField& x, int my) { return reinterpret_cast<double*>(x.data() + std::size_t(my - m0_) * col); };
+  const std::size_t plane = std::size_t(m1_ - m0_) * nxh_, stride = 2 * plane;  // [k][my - m0][mx] (stride in doubles)
+  auto base = [&](CField& x, int my) { return reinterpret_cast<double*>(x.data() + std::size_t(my - m0_) * nxh_); };
   for (int my = m0_; my < m1_; ++my) {
     const int key = std::min(my, ny - my), first = my == 0 ? 1 : 0;
     if (my == 0)
       solve_mode0_column(g, alpha_, beta_, walls, s, {cols_[0].data(), cols_[1].data(), cols_[2].data(), cols_[3].data()},
-                         nullptr, std::size_t(nxh_));
+                         nullptr, plane);
     modes::factorise(bands, alpha_, beta_, ky2_[key], s, first, work_);
     const modes::Row R{base(cols_[0], my), base(cols_[1], my), base(cols_[2], my), base(cols_[3], my), nullptr,
                        stride,             dyr_[my],           dyi_[my],           gyr_[my],           gyi_[my]};

@@ -2,7 +2,7 @@
 // The exact Stokes solve of StokesFFT distributed over the ranks of an MPI job in slabs of
 // z-planes. Each rank owns the cell planes [k0, k1) (and the w faces k0 .. k1 - 1; the walls' faces
 // are zero on every rank): it transforms them in x and y, FFTW-MPI transposes the spectra so that
-// it owns whole z-columns of the rows my in [m0, m1), solves those modes (the same kernels and
+// it owns whole z-columns of the rows my in [m0, m1) (stored [k][my - m0][mx]), solves those modes (the same kernels and
 // factors as StokesFFT) and transposes back. The slabs are FFTW's default blocks (ceil(nz / P)).
 // Fields are whole-box arrays on every rank (memory as in the serial run): a solve reads f on the
 // rank's own planes and writes u there; gather() copies planes from their owners to every rank.
@@ -53,7 +53,7 @@ private:
   double alpha_, beta_;
   int nxh_ = 0, k0_ = 0, k1_ = 0, m0_ = 0, m1_ = 0;
   std::unique_ptr<PlaneFFT> fft_;  // the rank's planes, chunks of 2 as StokesFFT
-  CField slab_[4], cols_[4];       // spectra of u, v, w, p: by plane [k][my][mx], by row [my][k][mx]
+  CField slab_[4], cols_[4];       // spectra of u, v, w, p: the planes' [k - k0][my][mx], the rows' [k][my - m0][mx]
   void* fwd_ = nullptr;            // FFTW-MPI transposes: planes -> rows, rows -> planes
   void* bwd_ = nullptr;
   std::vector<double> kx2_, ky2_, b0_, b1_, b2_, dyr_, dyi_, gyr_, gyi_;

@@ -80,8 +80,8 @@ TIMED = ["fluid_fft", "fluid_modes", "fluid_transpose", "fluid_gather", "shell",
          "diagnostics", "io"]
 
 
-def rest(r):
-    return (r["wall_s"] - sum(r[k + "_s"] for k in TIMED)) / SOLVES
+def rest(r):  # (the phases' totals hold the set-up's share too; the loop's wall does not)
+    return max(0.0, r["wall_s"] - sum(r[k + "_s"] for k in TIMED)) / SOLVES
 
 
 o1 = by[("sphere_128", 1)]

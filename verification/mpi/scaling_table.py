@@ -1,5 +1,6 @@
-"""Tables of the scaling runs (scaling.sh): median wall time per fluid solve and the split per
-phase (largest over the ranks), speed-up and efficiency. Writes scaling.csv and scaling.json."""
+"""Tables of the scaling runs (scaling.sh): median wall time of the time loop (the set-up apart) per
+fluid solve and the split per phase over the whole run (largest over the ranks), speed-up and
+efficiency. Writes scaling.csv and scaling.json."""
 import csv
 import json
 import statistics
@@ -11,11 +12,20 @@ PHASES = ["fluid_fft", "fluid_modes", "fluid_transpose", "fluid_gather", "shell"
           "diagnostics", "io"]
 
 
+def loop_seconds(label):
+    """Wall time of the time loop: the time series' wall_seconds from the first output (t = 0,
+    after the set-up) to the last."""
+    with open(out / "runs" / label / "timeseries.csv") as f:
+        rows = list(csv.DictReader(f))
+    w = [float(r["wall_seconds"]) for r in rows]
+    return max(w) - min(w)
+
+
 def load(label):
     s = json.loads((out / "runs" / label / "summary.json").read_text())
     c = s["cost"]
     m = c["mpi"]["max_over_ranks"]
-    row = {"wall_s": c["wall_seconds"], "solves": c["fluid_solves"]}
+    row = {"wall_s": loop_seconds(label), "setup_s": c["wall_seconds"] - loop_seconds(label), "solves": c["fluid_solves"]}
     row.update({p: m[p + "_s"] for p in PHASES})
     row["markers"] = sum(b.get("markers", 0) for b in s.get("bodies", [])) if s.get("bodies") else None
     row["grid"] = s.get("grid_cells") or s.get("physics", {}).get("grid_cells")
@@ -32,9 +42,9 @@ for d in runs:
 rows = []
 for case, reps in sorted(groups.items()):
     name, P = case.rsplit("_np", 1)
-    med = {k: statistics.median(r[k] for r in reps) for k in ["wall_s"] + PHASES}
+    med = {k: statistics.median(r[k] for r in reps) for k in ["wall_s", "setup_s"] + PHASES}
     solves = reps[0]["solves"]
-    row = {"case": name, "ranks": int(P), "repeats": len(reps), "wall_s": med["wall_s"],
+    row = {"case": name, "ranks": int(P), "repeats": len(reps), "wall_s": med["wall_s"], "setup_s": med["setup_s"],
            "wall_per_solve_ms": 1e3 * med["wall_s"] / solves}
     row.update({p + "_s": med[p] for p in PHASES})
     rows.append(row)
@@ -50,10 +60,10 @@ with open(out / "scaling.csv", "w", newline="") as f:
     w.writeheader()
     w.writerows(rows)
 (out / "scaling.json").write_text(json.dumps({"rows": rows}, indent=2) + "\n")
-hdr = ["case", "P", "wall s", "ms/solve", "speed-up", "eff."] + [p.replace("fluid_", "") for p in PHASES]
+hdr = ["case", "P", "setup s", "loop s", "ms/solve", "speed-up", "eff."] + [p.replace("fluid_", "") for p in PHASES]
 print(" ".join(f"{h:>11s}" for h in hdr))
 for r in rows:
-    vals = [r["case"], str(r["ranks"]), f"{r['wall_s']:.3f}", f"{r['wall_per_solve_ms']:.1f}",
+    vals = [r["case"], str(r["ranks"]), f"{r['setup_s']:.3f}", f"{r['wall_s']:.3f}", f"{r['wall_per_solve_ms']:.1f}",
             f"{r.get('speedup', float('nan')):.2f}", f"{r.get('efficiency', float('nan')):.2f}"]
     vals += [f"{r[p + '_s']:.3f}" for p in PHASES]
     print(" ".join(f"{v:>11s}" for v in vals))
