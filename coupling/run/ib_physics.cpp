@@ -8,10 +8,13 @@
 #include <sstream>
 
 #include "common/atomic_write.hpp"
+#include "common/comm.hpp"
+#include "common/profile.hpp"
 #include "common/error.hpp"
 #include "coupling/ib/background_flow.hpp"
 #include "coupling/ib/ib_kernel.hpp"
 #include "coupling/ib/ib_model.hpp"
+#include "coupling/ib/slab_stokes_flow.hpp"
 #include "coupling/ib/spreading.hpp"
 #include "coupling/ib/stokes_flow.hpp"
 #include "coupling/ib/unsteady_flow.hpp"
@@ -49,7 +52,7 @@ public:
   void describe(nlohmann::json& j) const override;
   std::string header() const override;
   void before_checkpoint() override;
-  void cost(nlohmann::json& c) const override { c["uniform_solves_this_process"] = flow_->uniform_solves(); }
+  void cost(nlohmann::json& c) const override;
   const fluid::Grid* flow_field(const Points& X, fluid::MacField& u, fluid::Field& p) override;
 
 private:
@@ -112,13 +115,34 @@ void IBPhysics::plans(const Scene& s, const RunContext& ctx) {
               << ": the plans are measured anew (the resumed run may differ from the original by round-off)\n";
 }
 
+// What an MPI run (distributed exact Stokes solve) covers so far: Stokes flow at lambda = 1.
+void check_distributed(const Scene& s) {
+  auto num = [](double x) {
+    std::ostringstream o;
+    o << x;
+    return o.str();
+  };
+  if (s.flow.Re > 0 && s.flow.scheme == "paper")
+    throw Error(s.source, 0, "flow.scheme = \"paper\": MPI runs at flow.Re > 0 take the fast scheme only in this version");
+  if (s.flow.lambda != 1.0 && s.flow.Re > 0)
+    throw Error(s.source, 0, "flow.lambda = " + num(s.flow.lambda) + " with flow.Re > 0: MPI runs take a viscosity contrast in Stokes flow only in this version");
+}
+
 void IBPhysics::make_flow(const Scene& s) {
   const double mu = 1.0;  // the exterior viscosity, the unit of viscosity
   const fluid::Walls w = background_->walls(grid_), sym = fluid::Walls::shear(background_->shear_rate(), grid_);
   if (s.flow.Re > 0 && (w.u_bottom != sym.u_bottom || w.u_top != sym.u_top))
     throw Error("flow.background = \"" + background_->name() +
                 "\": the time-stepping flow solvers (flow.Re > 0) take simple shear between the walls only");
-  if (s.flow.scheme == "paper" && s.flow.Re > 0) {
+  if (distributed_flow_available()) check_distributed(s);
+  if (distributed_flow_available() && s.flow.Re == 0 && s.flow.lambda == 1.0) {
+    flow_ = std::make_unique<SlabStokesFlow>(grid_, mu, *background_);
+  } else if (distributed_flow_available() && s.flow.Re == 0) {  // a contrast: the Krylov solve's uniform solves distributed
+    auto steady = std::make_unique<SteadyStokesFlow>(grid_, mu, *background_, false);
+    steady->distribute();
+    steady->use_warm_start(s.flow.viscous_warm);
+    flow_ = std::move(steady);
+  } else if (s.flow.scheme == "paper" && s.flow.Re > 0) {
     flow_ = make_paper_flow(grid_, s.flow.Re, *background_);
   } else if (s.flow.Re > 0) {
     flow_ = make_unsteady_flow(grid_, s.flow.Re, *background_);
@@ -134,9 +158,14 @@ void IBPhysics::make_flow(const Scene& s) {
 const fluid::Grid* IBPhysics::flow_field(const Points& X, fluid::MacField& u, fluid::Field& p) {
   if (scene_.flow.Re > 0) return flow_->field(fluid::MacField(grid_), u, p) ? &grid_ : nullptr;  // (the committed state)
   if (!probe_) {
-    auto steady = std::make_unique<SteadyStokesFlow>(grid_, 1.0, *background_, false);
-    steady->use_window(false);
-    probe_flow_ = std::move(steady);
+    if (distributed_flow_available() && scene_.flow.lambda == 1.0) {
+      probe_flow_ = std::make_unique<SlabStokesFlow>(grid_, 1.0, *background_);
+    } else {
+      auto steady = std::make_unique<SteadyStokesFlow>(grid_, 1.0, *background_, false);
+      steady->use_window(false);
+      if (distributed_flow_available()) steady->distribute();
+      probe_flow_ = std::move(steady);
+    }
     probe_ = std::make_unique<IBModel>(bodies_, *probe_flow_);
     probe_->set_indicator_cutoff(scene_.flow.indicator_cutoff);
     probe_->set_kernel(kernel_);
@@ -148,6 +177,24 @@ const fluid::Grid* IBPhysics::flow_field(const Points& X, fluid::MacField& u, fl
 
 void IBPhysics::before_checkpoint() {
   if (measure_) write_atomic(wisdom_.string(), fluid::fftw_wisdom());  // (before the checkpoint it serves)
+}
+
+// An MPI run adds the ranks, their planes and the split of the run's time (the largest over the ranks).
+void IBPhysics::cost(nlohmann::json& c) const {
+  c["uniform_solves_this_process"] = flow_->uniform_solves();
+  const auto* slab = dynamic_cast<const SlabStokesFlow*>(flow_.get());
+  if (!slab) return;
+  nlohmann::json m;
+  m["ranks"] = comm::size();
+  m["planes_of_rank_0"] = {slab->planes_k0(), slab->planes_k1()};
+  const profile::Totals t = profile::totals();
+  for (int p = 0; p < profile::kPhases; ++p) m["max_over_ranks"][std::string(profile::name(p)) + "_s"] = comm::max(t.seconds[p]);
+  const SlabStokesFlow::Cost& k = slab->cost();
+  m["max_over_ranks"]["fluid_fft_s"] = comm::max(k.fft);
+  m["max_over_ranks"]["fluid_transpose_s"] = comm::max(k.transpose);
+  m["max_over_ranks"]["fluid_modes_s"] = comm::max(k.modes);
+  m["max_over_ranks"]["fluid_gather_s"] = comm::max(k.gather);
+  c["mpi"] = m;
 }
 
 void IBPhysics::describe(nlohmann::json& j) const {

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "common/comm.hpp"
 #include "common/error.hpp"
 #include "coupling/run/simulation_parts.hpp"
 
@@ -62,7 +63,9 @@ void Simulation::Parts::start() {
 void Simulation::Parts::loop(double t_stop) {
   bool finished = ctl->finished(t_stop);
   while (!finished) {
-    if (g_stop || stop_requested || (opt.stop_after_steps >= 0 && steps_this_run >= opt.stop_after_steps)) {
+    bool stop = g_stop || stop_requested || (opt.stop_after_steps >= 0 && steps_this_run >= opt.stop_after_steps);
+    if (comm::size() > 1) stop = comm::max(stop ? 1.0 : 0.0) > 0;  // (an interrupt seen by any rank stops all at this step)
+    if (stop) {
       interrupted = true;
       return;
     }
@@ -98,6 +101,7 @@ nlohmann::json Simulation::Parts::run() {
     throw Error(f.message + "; " + f.hint + where + std::to_string(last_checkpoint_t) + ") in " + ckpt_path +
                 ", the failure in " + dir + "/summary.json");
   } catch (const Error& e) {  // e.g. a factorisation that failed: the run still says what happened
+    if (comm::size() > 1) throw;  // (possibly on this rank alone: the job ends; the last checkpoint stays)
     const StepFailure f{"error", e.what(), "see the message", true};
     checkpoint();
     summary("failed", &f);
