@@ -14,7 +14,9 @@
 // Sample run (refine 3, 1026 nodes, ~13 s): 25 pN -> axial 8.90 um, transverse 7.18 um; 200 pN ->
 // 14.06 um, 5.25 um. Inputs in um, pN, uN/m, J; converted once (common/units.hpp) to lengths / R0,
 // forces / (Gs R0), bending modulus / (Gs R0^2), and back at output. Bending comes from the shell
-// thickness h = 3 sqrt(f kappa) (S11, Gs = f E h); --membrane drops it.
+// thickness h = 3 sqrt(f kappa) (S11, Gs = f E h; --bending thickness, the default), or from the
+// direct Kirchhoff-Love bending energy (B1) of modulus kappa on a pure membrane (--bending direct,
+// subdivision element, --bending-poisson nu_b); --membrane drops it.
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -35,11 +37,28 @@ namespace {
 
 struct StretchArgs {
   units::CellScales scales;  // R0 = 3.91 um, Gs = 5.3 uN/m
-  double C = 100, kappa_J = 2e-19, force_max_pN = 200, patch_um = 2.0, rtol = 1e-8;
+  double C = 100, kappa_J = 2e-19, bending_poisson = 0.5, force_max_pN = 200, patch_um = 2.0, rtol = 1e-8;
   int steps = 8, refine = 3;
-  std::string element = "subdivision", law = "skalak", out;
+  std::string element = "subdivision", law = "skalak", bending = "thickness", out;
   bool json = false, membrane = false, free_volume = false, verbose = false;
 };
+
+// "thickness", "direct", or "none" with --membrane (a pure membrane whichever --bending says).
+std::string bending_kind(const StretchArgs& a) { return a.membrane ? "none" : a.bending; }
+
+void set_bending(const StretchArgs& a, verification::StretchOptions& o) {
+  if (a.bending != "thickness" && a.bending != "direct")
+    throw Error("--bending: expected thickness or direct, got '" + a.bending + "'");
+  if (a.bending == "direct" && o.element != verification::StretchElement::Subdivision)
+    throw Error("--bending direct: needs --element subdivision (the 6-node element is C0)");
+  o.kappa = a.scales.energy_from_J(a.kappa_J);
+  o.layers = a.membrane ? 1 : 3;
+  o.direct = bending_kind(a) == "direct";
+  o.bending_poisson = a.bending_poisson;
+  if (!o.direct && verification::stretch_thickness(o) >= 0.5)
+    throw Error("--kappa-J: the bending modulus gives a shell thickness of " + std::to_string(verification::stretch_thickness(o)) +
+                " R0 (>= 0.5 R0): not a thin shell");
+}
 
 verification::StretchOptions options(const StretchArgs& a) {
   units::check_scales(a.scales);
@@ -49,16 +68,12 @@ verification::StretchOptions options(const StretchArgs& a) {
   o.law = a.law;
   o.refine = a.refine;
   o.C = a.C;
-  o.kappa = a.scales.energy_from_J(a.kappa_J);
-  o.layers = a.membrane ? 1 : 3;
+  set_bending(a, o);
   if (!(a.patch_um < 2 * a.scales.R0_um)) throw Error("--patch-um: the contact patch must be smaller than the cell diameter");
   o.patch_radius = a.scales.length_from_um(0.5 * a.patch_um);
   for (int k = 1; k <= a.steps; ++k) o.forces.push_back(a.scales.force_from_pN(a.force_max_pN * k / a.steps));
   o.keep_volume = !a.free_volume;
   o.rtol = a.rtol;
-  if (verification::stretch_thickness(o) >= 0.5)
-    throw Error("--kappa-J: the bending modulus gives a shell thickness of " + std::to_string(verification::stretch_thickness(o)) +
-                " R0 (>= 0.5 R0): not a thin shell");
   return o;
 }
 
@@ -81,9 +96,11 @@ nlohmann::json result_json(const StretchArgs& a, const verification::StretchResu
   j["forces_pN"] = forces, j["axial_um"] = axial, j["transverse_um"] = transverse, j["thickness_um"] = thick;
   j["end_displacement_plus_um"] = up, j["end_displacement_minus_um"] = um, j["reaction_over_force"] = react;
   j["pressure_Pa"] = press, j["newton_iterations"] = its, j["newton_history"] = hist;
-  const double h = r.thickness;
+  const bool direct = bending_kind(a) == "direct";
+  const nlohmann::json h = direct ? nlohmann::json() : nlohmann::json(r.thickness);  // null: no thickness
   j["parameters"] = {{"radius_um", s.R0_um}, {"Gs_uN_per_m", s.Gs_uN_per_m}, {"C", a.C}, {"law", a.law},
                      {"kappa_J", a.membrane ? 0.0 : a.kappa_J}, {"membrane", a.membrane},
+                     {"bending", bending_kind(a)}, {"bending_poisson", direct ? nlohmann::json(a.bending_poisson) : nlohmann::json()},
                      {"thickness_over_R0", h}, {"force_max_pN", a.force_max_pN}, {"steps", a.steps},
                      {"patch_um", a.patch_um}, {"patch_nodes", r.patch_nodes},
                      {"patch_area_um2", r.patch_area * s.R0_um * s.R0_um}, {"element", a.element}, {"refine", a.refine},
@@ -95,12 +112,20 @@ nlohmann::json result_json(const StretchArgs& a, const verification::StretchResu
   return j;
 }
 
+std::string bending_label(const nlohmann::json& p) {
+  std::ostringstream s;
+  s << std::setprecision(4);
+  if (p["bending"] == "direct") s << "direct bending, nu_b = " << p["bending_poisson"].get<double>();
+  else s << "h = " << p["thickness_over_R0"].get<double>() << " R0";
+  return s.str();
+}
+
 void print_table(const nlohmann::json& j, std::ostream& os) {
   const auto& p = j["parameters"];
   std::ostringstream head;
   head << std::setprecision(4) << "red cell: R0 = " << p["radius_um"].get<double>() << " um, Gs = " << p["Gs_uN_per_m"].get<double>()
        << " uN/m, " << p["law"].get<std::string>() << " C = " << p["C"].get<double>() << ", kappa = " << p["kappa_J"].get<double>()
-       << " J (h = " << p["thickness_over_R0"].get<double>() << " R0), " << p["element"].get<std::string>() << " refine "
+       << " J (" << bending_label(p) << "), " << p["element"].get<std::string>() << " refine "
        << p["refine"] << " (" << p["nodes"] << " nodes), patch " << p["patch_nodes"] << " nodes\n";
   os << head.str();
   os << "  F [pN]   axial [um]  transverse [um]  thickness [um]  Newton\n" << std::fixed;
@@ -148,8 +173,13 @@ const RegisterCommand reg("stretch", "optical-tweezers stretching of a red cell,
       ->check(option_checks::positive())->capture_default_str();
   sub.add_option("--C", a->C, "Skalak's C (area dilation modulus (1 + 2C) Gs)")
       ->check(option_checks::range(0, 1e6))->capture_default_str();
-  sub.add_option("--kappa-J", a->kappa_J, "bending modulus [J] (sets the shell thickness, S11)")
+  sub.add_option("--kappa-J", a->kappa_J, "bending modulus [J] (sets the shell thickness, S11, or the direct bending's modulus)")
       ->check(option_checks::positive())->capture_default_str();
+  sub.add_option("--bending", a->bending, "thickness (the 3D law through a shell of thickness h(kappa)) | direct (a membrane "
+                 "plus the Kirchhoff-Love bending energy of modulus kappa; subdivision only)")->capture_default_str();
+  sub.add_option("--bending-poisson", a->bending_poisson, "direct bending: the bending Poisson ratio nu_b (1/2: the thick "
+                 "shell's small-strain bending, 1: the mean curvature only)")
+      ->check(option_checks::range(0, 1))->capture_default_str();
   sub.add_option("--force-max-pN", a->force_max_pN, "largest force on each bead [pN]")->check(option_checks::positive())->capture_default_str();
   sub.add_option("--steps", a->steps, "equal load steps from 0 to the largest force")->check(CLI::Range(1, 1000))->capture_default_str();
   sub.add_option("--refine", a->refine, "octahedral sphere refinements (8 * 4^refine elements)")->check(CLI::Range(1, 6))->capture_default_str();

@@ -33,6 +33,9 @@ refused = [
     (["--patch-um", "9"], "--patch-um"),
     (["--element", "q9"], "--element"),
     (["--law", "yeoh"], "--law"),
+    (["--bending", "hinge"], "--bending"),
+    (["--bending", "direct", "--element", "p2"], "--bending"),  # direct bending needs the C1 element
+    (["--bending", "direct", "--bending-poisson", "1.5"], "--bending-poisson"),
 ]
 for i, (args, name) in enumerate(refused):
     out = os.path.join(scratch, f"refused_{i}")
@@ -58,6 +61,19 @@ assert saved["axial_um"] == j["axial_um"], "stretch.json differs from stdout"
 rows = list(csv.DictReader(open(os.path.join(out, "stretch.csv"))))
 assert [float(r["force_pN"]) for r in rows] == j["forces_pN"], rows
 assert os.path.getsize(os.path.join(out, "stretch_final.vtu")) > 0
+assert j["parameters"]["bending"] == "thickness" and j["parameters"]["bending_poisson"] is None, j["parameters"]
+# direct bending: no thickness, no thin-shell limit on kappa (1e-15 J is a thickness of 0.5 R0 and more)
+d = json.loads(run(["--json", "--bending", "direct"]).stdout)
+assert d["parameters"]["bending"] == "direct" and d["parameters"]["bending_poisson"] == 0.5, d["parameters"]
+assert d["parameters"]["thickness_over_R0"] is None and d["converged"] is True, d["parameters"]
+assert d["axial_um"][0] == j["axial_um"][0] and d["axial_um"][2] != j["axial_um"][2], (d["axial_um"], j["axial_um"])
+stiff = run(["--json", "--bending", "direct", "--kappa-J", "1e-15"])
+assert stiff.returncode == 0, stiff.stderr
+assert json.loads(stiff.stdout)["axial_um"][2] < d["axial_um"][2], "a larger kappa must stretch the cell less"
+m = json.loads(run(["--json", "--bending", "direct", "--membrane"]).stdout)
+assert m["parameters"]["bending"] == "none" and m["axial_um"][2] > d["axial_um"][2], (m["parameters"], m["axial_um"])
 p = run([])
 assert p.returncode == 0 and "axial [um]" in p.stdout, p.stdout
-print(f"check_cmd_stretch: OK ({len(refused)} refused values, JSON keys, CSV, VTK, table)")
+p = run(["--bending", "direct"])
+assert p.returncode == 0 and "direct bending, nu_b = 0.5" in p.stdout, p.stdout
+print(f"check_cmd_stretch: OK ({len(refused)} refused values, JSON keys, CSV, VTK, table, direct bending)")

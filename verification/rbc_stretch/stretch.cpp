@@ -28,6 +28,8 @@ double stretch_thickness(const StretchOptions& o) {
   return 3.0 * std::sqrt(f * o.kappa);                      // (S11): kappa = E h^3 / 9 = h^2 Gs / (9 f)
 }
 
+double shell_thickness(const StretchOptions& o) { return o.direct ? 1.0 : stretch_thickness(o); }
+
 bool StretchResult::converged() const {
   return points.size() == options.forces.size() + 1 && std::all_of(points.begin(), points.end(), [](const StretchPoint& p) {
            return p.converged;
@@ -66,8 +68,9 @@ Eigen::VectorXd nodal_areas(const meshes::SurfaceMesh& m, const Points& P) {
 
 shell::ShellOptions shell_options(const StretchOptions& o) {
   shell::ShellOptions so;
-  so.thickness = stretch_thickness(o);
-  so.thickness_points = o.layers;
+  so.thickness = shell_thickness(o);
+  so.thickness_points = o.direct ? 1 : o.layers;
+  if (o.direct) so.bending_modulus = o.kappa, so.bending_poisson = o.bending_poisson;  // energies in Gs R0^2
   shell::LawParams p;
   if (o.law == "skalak") p["c11"] = o.C;
   so.material = shell::make_material(o.law, 1.0 / (shell::law_info(o.law).shear_modulus * so.thickness), p);  // Gs = 1
@@ -208,7 +211,7 @@ StretchResult run_stretch(const StretchOptions& o) {
   StretchResult res;
   res.options = o;
   StretchCell cell(o);
-  res.thickness = stretch_thickness(o);
+  res.thickness = shell_thickness(o);
   res.E = 1.0 / (shell::law_info(o.law).shear_modulus * res.thickness);
   res.V0 = cell.volume0();
   res.nodes = cell.body().num_nodes();

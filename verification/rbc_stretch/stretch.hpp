@@ -29,8 +29,10 @@ struct StretchOptions {
   int refine = 3;                  // octahedral sphere 8 * 4^refine triangles, mapped to the disc
   std::string law = "skalak";      // skalak | neo-hookean (any law of the registry)
   double C = 100;                  // Skalak's C (area dilation against shear); skalak only
-  double kappa = 2.4683e-3;        // bending modulus / (Gs R0^2): sets the thickness h = 3 sqrt(f kappa)
-  int layers = 3;                  // through-thickness points (1: membrane only, no bending)
+  double kappa = 2.4683e-3;        // bending modulus / (Gs R0^2): the thickness h = 3 sqrt(f kappa), or direct
+  int layers = 3;                  // through-thickness points (1: membrane only, no bending); thickness path
+  bool direct = false;             // a pure membrane plus the direct bending energy (B1) of modulus kappa
+  double bending_poisson = 0.5;    // nu_b of (B1), direct bending only
   double patch_radius = 0.2558;    // contact patch: reference nodes within this distance of the end
   std::vector<double> forces;      // total force on each bead / (Gs R0), increasing, first > 0
   bool keep_volume = true;
@@ -42,8 +44,12 @@ struct StretchOptions {
   std::ostream* log = nullptr;     // Newton iterations
 };
 
-// h and E of the shell for Gs = 1 and the bending modulus kappa (S11: K_b = E h^3 / 9, Gs = f E h).
+// h of the shell whose thickness gives the bending modulus kappa for Gs = 1 (S11: K_b = E h^3 / 9,
+// Gs = f E h): the thickness path's (the direct path's membrane does not depend on h).
 double stretch_thickness(const StretchOptions& o);
+// The thickness the shell is built with: stretch_thickness(o), or 1 for the direct path (one point
+// through the thickness: the membrane energy h W(E = 1 / (f h)) is independent of h).
+double shell_thickness(const StretchOptions& o);
 
 struct StretchPoint {
   double force = 0;                // on each bead, / (Gs R0)

@@ -148,4 +148,5 @@ def main():
     plot(runs, exp, os.path.join(folder, "rbc_stretch.png"))
 
 
-main()
+if __name__ == "__main__":
+    main()

@@ -1,6 +1,7 @@
 // The stretching test of a red cell (verification/rbc_stretch/stretch.hpp) on the coarse disc
 // (128 six-node elements; 512 Loop subdivision control triangles on the same 258 nodes): the rest state, symmetry, equilibrium, Newton's convergence and the small-load
-// response.
+// response; with the direct bending energy: the stress-free rest state, the stiffening with kappa
+// against the membrane and the thick shell, Newton's convergence.
 #include <algorithm>
 #include <cmath>
 
@@ -96,4 +97,57 @@ TEST_CASE("stretch: the response to small loads is linear") {
   CHECK(c[0] > 0);
   CHECK(std::abs(c[2] - c[0]) < 1e-3 * c[0]);  // measured 2e-5: the quadratic term is small here
   CHECK((c[2] - c[1]) / (c[1] - c[0]) == doctest::Approx(2.0).epsilon(0.02));
+}
+
+namespace {
+StretchOptions direct(double kappa_factor = 1.0) {
+  StretchOptions o = coarse();
+  o.direct = true;
+  o.kappa *= kappa_factor;
+  return o;
+}
+
+// The compliance (D_axial - 2 R0) / F at a small load from the rest state.
+double compliance(const StretchOptions& o, double F) {
+  StretchCell cell(o);
+  const verification::StretchPoint p = cell.solve(F);
+  REQUIRE(p.converged);
+  return (p.axial - 2.0) / F;
+}
+}  // namespace
+
+TEST_CASE("stretch: with direct bending the rest state carries no force") {
+  StretchCell cell(direct());
+  shell::Points f;
+  cell.body().internal_force(cell.state(), f);
+  CHECK(f.cwiseAbs().maxCoeff() < 1e-12);
+  CHECK(cell.body().energy(cell.state()) == doctest::Approx(0.0).scale(1.0));
+  const verification::StretchPoint p = cell.solve(0.0);
+  CHECK(p.converged);
+  CHECK(p.axial == doctest::Approx(2.0).epsilon(1e-14));
+}
+
+TEST_CASE("stretch: direct bending stiffens the cell with kappa, and the thick shell is stiffer still at small loads") {
+  const double F = 1e-3;
+  StretchOptions membrane = coarse();
+  membrane.layers = 1;
+  const double c_membrane = compliance(membrane, F), c_direct = compliance(direct(), F);
+  const double c_stiff = compliance(direct(4.0), F), c_thick = compliance(coarse(), F);
+  // measured (D - 2) / F: membrane 1.29, direct 0.889, direct 4 kappa 0.576, thickness 0.211
+  CHECK(c_direct < 0.9 * c_membrane);  // the bending carries part of the small load
+  CHECK(c_stiff < 0.9 * c_direct);
+  // the same small-strain bending at the flat state (docs/developer/bending.md), but on the curved
+  // disc the thick shell (h = 0.105 R0) is stiffer: its membrane is integrated through h
+  CHECK(c_thick < 0.5 * c_direct);
+}
+
+TEST_CASE("stretch: Newton converges quadratically with direct bending") {
+  StretchCell cell(direct());
+  for (double F : {1.0, 2.0, 4.0}) {
+    CAPTURE(F);
+    const verification::StretchPoint p = cell.solve(F);
+    REQUIRE(p.converged);
+    REQUIRE(p.history.size() >= 3);
+    CHECK(last_cut(p.history) < 1e-3);
+  }
 }
