@@ -33,6 +33,7 @@ struct ShellSpec {
   double G, thickness, bending_modulus, bending_poisson;
   int layers;
   std::string force, element, markers, bending;
+  std::optional<double> spontaneous_curvature;  // unset: the reference curvature is stress-free
   ShellSpec();
 };
 

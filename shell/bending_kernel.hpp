@@ -3,10 +3,14 @@
 // bending energy with its own modulus, added to a pure membrane (no thickness bending),
 //   W_b = (k_b / 2) [ (1 - nu_b) db_ab db^ab + nu_b (db^a_a)^2 ],   db_ab = b_ab - b0_ab,    (B1)
 // per unit reference area, indices raised with the reference metric abar^{ab}, b_ab = a_{a,b} . a_3
-// the second fundamental form (Cirak & Ortiz 2001) and b0_ab the stress-free curvature (the
-// reference surface's). It depends on the nodes only through q = (a_1, a_2, a_{1,1}, a_{1,2},
-// a_{2,2}), like the point energy of element_kernel.hpp, so it enters the same F = B^T Phi and
-// K = B^T (dPhi/dq) B; templated on the scalar for the forward-mode tangent. No global indices.
+// the second fundamental form (Cirak & Ortiz 2001) and b0_ab the stress-free curvature: the
+// reference surface's, or the isotropic spontaneous curvature b0_ab = -c0 abar_ab (B4; c0 > 0 for
+// a convex surface with the outward normal: a sphere of radius 1/c0). It depends on the nodes
+// only through q = (a_1, a_2, a_{1,1}, a_{1,2}, a_{2,2}), like the point energy of
+// element_kernel.hpp, so it enters the same F = B^T Phi and K = B^T (dPhi/dq) B; templated on the
+// scalar for the forward-mode tangent. No global indices.
+#include <optional>
+
 #include "shell/kinematics.hpp"
 
 namespace capsflow::shell {
@@ -14,6 +18,7 @@ namespace capsflow::shell {
 struct BendingLaw {
   double k_b = 0;   // bending modulus (energy units: E h a^2 x the scene's K_b)
   double nu_b = 0.5;  // bending Poisson ratio: 1/2 the incompressible shell's, 0 m^ab = k_b db^ab, 1 mean curvature only
+  std::optional<double> c0;  // spontaneous curvature (1/length): b0_ab = -c0 abar_ab; unset: the reference's b_ab
 };
 
 // Reference data of one point: contravariant metric abar^{ab} and the stress-free curvature b0_ab.
@@ -30,8 +35,9 @@ void curvature(const MidSurface<T>& s, T& b11, T& b12, T& b22) {
   b22 = s.a_ab[2].dot(s.a3);
 }
 
-// The reference point with b0 = the reference curvature (the reference surface is stress-free).
-inline BendingPoint make_bending_point(const MidSurface<double>& s, double w) {
+// The reference point: b0 the reference curvature (the reference surface is stress-free), or the
+// isotropic -c0 abar_ab when c0 is given.
+inline BendingPoint make_bending_point(const MidSurface<double>& s, double w, const std::optional<double>& c0 = {}) {
   BendingPoint p;
   p.w = w * s.j;
   const double det = s.j * s.j;
@@ -39,6 +45,7 @@ inline BendingPoint make_bending_point(const MidSurface<double>& s, double w) {
   p.ai12 = -s.m12 / det;
   p.ai22 = s.m11 / det;
   curvature(s, p.b011, p.b012, p.b022);
+  if (c0) p.b011 = -*c0 * s.m11, p.b012 = -*c0 * s.m12, p.b022 = -*c0 * s.m22;
   return p;
 }
 

@@ -40,7 +40,7 @@ Eigen::Matrix<double, 15, 1> patch_q(const B& b, const X& x) {
 }
 
 // basis must outlive the PatchRef. bending.k_b > 0 adds the direct bending term (B1), its
-// stress-free curvature that of Xbar.
+// stress-free curvature that of Xbar (or -c0 abar_ab with bending.c0).
 inline PatchRef make_patch_ref(const PatchNodes& Xbar, const std::vector<PatchTable>& basis,
                                const meshes::TriangleRule& rule, const std::vector<ThicknessPoint>& thick,
                                const BendingLaw& bending = {}) {
@@ -50,7 +50,7 @@ inline PatchRef make_patch_ref(const PatchNodes& Xbar, const std::vector<PatchTa
   for (std::size_t k = 0; k < rule.points.size(); ++k) {
     const MidSurface<double> s = mid_surface_from_q<double>(patch_q(basis[k], Xbar));
     ref.points.push_back(make_ref_point(s, rule.points[k].w, thick));
-    if (bending.k_b > 0) ref.bend.push_back(make_bending_point(s, rule.points[k].w));
+    if (bending.k_b > 0) ref.bend.push_back(make_bending_point(s, rule.points[k].w, bending.c0));
   }
   return ref;
 }

@@ -4,6 +4,7 @@
 // Elements are processed in parallel (OpenMP); results do not depend on the thread count
 // (element results are gathered in a fixed order). Not safe to call from two threads at once.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Sparse>
@@ -28,9 +29,11 @@ struct ShellOptions {
   int thickness_points = 3;                     // 3 or 5 (Simpson), 1 = membrane only (no bending)
   BasisKind basis = BasisKind::Lagrange;
   // Direct bending term (shell/bending_kernel.hpp, eq. B1), C1 elements only (SubdivisionShell):
-  // modulus k_b (0: none) and bending Poisson ratio; the stress-free curvature is the reference one.
+  // modulus k_b (0: none) and bending Poisson ratio; the stress-free curvature is the reference one,
+  // or the isotropic spontaneous curvature c0 (1/length).
   double bending_modulus = 0;
   double bending_poisson = 0.5;
+  std::optional<double> spontaneous_curvature;  // c0: b0_ab = -c0 abar_ab (B4); unset: the reference curvature
 };
 
 class ShellModel : public ShellBody {

@@ -67,6 +67,8 @@ SubdivisionShell::SubdivisionShell(const meshes::ControlMesh& control, const She
     throw Error("bending modulus must be finite and >= 0, got " + std::to_string(opt_.bending_modulus));
   if (!(opt_.bending_poisson >= 0 && opt_.bending_poisson <= 1))
     throw Error("bending Poisson ratio must be in [0, 1], got " + std::to_string(opt_.bending_poisson));
+  if (opt_.spontaneous_curvature && !std::isfinite(*opt_.spontaneous_curvature))
+    throw Error("spontaneous curvature must be finite, got " + std::to_string(*opt_.spontaneous_curvature));
   if (surface_.num_patches() == 0) throw Error(control_.source, 0, "control mesh has no triangles");
   const std::vector<ThicknessPoint> thick =
       opt_.thickness_points == 1 ? std::vector<ThicknessPoint>{{0.0, opt_.thickness}}
@@ -82,7 +84,7 @@ SubdivisionShell::SubdivisionShell(const meshes::ControlMesh& control, const She
       basis = irregular_.back().get();
     }
     refs_.push_back(make_patch_ref(nodes(control_.x, e), *basis, rule, thick,
-                                   BendingLaw{opt_.bending_modulus, opt_.bending_poisson}));
+                                   BendingLaw{opt_.bending_modulus, opt_.bending_poisson, opt_.spontaneous_curvature}));
     for (const RefPoint& r : refs_.back().points)
       if (!(r.w_j > 0) || !std::isfinite(r.w_j))
         throw Error(control_.source, 0,

@@ -50,6 +50,7 @@ shell::ShellOptions body_shell_options(const ShellSpec& s) {
     o.thickness_points = 1;
     o.bending_modulus = s.bending_modulus / s.G;
     o.bending_poisson = s.bending_poisson;
+    o.spontaneous_curvature = s.spontaneous_curvature;  // in 1/a, the run's length unit
   }
   shell::LawParams p;  // the law's own parameters (others have no effect: the scene warns of them)
   for (const shell::LawParameter& q : shell::law_info(s.law.name).params)

@@ -125,6 +125,30 @@ KeyDef center_key() {
   return k;
 }
 
+KeyDef spontaneous_curvature_key() {
+  KeyDef k;
+  k.scope = Scope::Shell;
+  k.section = "shell";
+  k.name = "spontaneous_curvature";
+  k.type = Type::Real;
+  k.def = Value(0.0);
+  k.range = {Range::Finite};
+  k.unit = "1/a";
+  k.doc = "direct bending: the isotropic spontaneous curvature c0, b0_ab = -c0 abar_ab in (B1) (c0 > 0: convex with "
+          "the outward normal, a sphere of radius 1/c0; Helfrich's spontaneous curvature is (1 + nu_b) c0, docs/developer/bending.md)";
+  k.unset_means("the reference surface's own curvature (the reference shape is stress-free)");
+  k.get = [](const Scene& s, int b) -> std::optional<Value> {
+    const auto& c = s.body(b).shell.spontaneous_curvature;
+    return c ? std::optional<Value>(Value(*c)) : std::nullopt;
+  };
+  k.set = [](Scene& s, int b, const std::optional<Value>& v) {
+    s.body(b).shell.spontaneous_curvature = v ? std::optional<double>(std::get<double>(*v)) : std::nullopt;
+  };
+  k.init = [](void* o) { static_cast<ShellSpec*>(o)->spontaneous_curvature.reset(); };
+  k.when("the bending is direct", [](const Scene& s, int b) { return direct_bending(s.body(b).shell); });
+  return k;
+}
+
 KeyDef law_key() {
   KeyDef k;
   k.scope = Scope::Shell;
@@ -228,13 +252,14 @@ std::vector<KeyDef> shell_keys() {
           "incompressible shell; 0: shell.thickness); direct, the modulus of the bending energy added to a membrane"),
       key("bending", &ShellSpec::bending, std::string("auto"), any(), "",
           "what gives the bending stiffness: the shell's thickness (3D law through the thickness), or a direct "
-          "curvature energy with modulus K_b on a pure membrane (subdivision element only; b0 the reference curvature); auto: "
+          "curvature energy with modulus K_b on a pure membrane (subdivision element only; b0 the reference curvature or shell.spontaneous_curvature); auto: "
           "direct on the subdivision element when shell.bending_modulus > 0, thickness otherwise")
           .choose({"auto", "thickness", "direct"}),
       key("bending_poisson", &ShellSpec::bending_poisson, 0.5, interval(0, 1), "",
           "direct bending: W = (K_b/2)[(1 - nu_b)|db|^2 + nu_b (tr db)^2]; 1/2 (the incompressible shell's: the "
           "same small-strain bending as by thickness), 1: the mean curvature only (Helfrich-like)")
           .when("the bending is direct", [](const Scene& s, int b) { return direct_bending(s.body(b).shell); }),
+      spontaneous_curvature_key(),
   };
 }
 

@@ -69,6 +69,23 @@ TEST_CASE("shell.bending: direct bending on the subdivision element, a thickness
                        doctest::Contains("shell.bending"), Error);
 }
 
+TEST_CASE("shell.spontaneous_curvature: unset by default, else c0 in 1/a to the direct bending") {
+  const std::string direct = "[shell]\nelement = \"subdivision\"\nbending_modulus = 0.0375\n";
+  const Scene s = parse_scene(direct, "a.toml");
+  CHECK(!s.body().shell.spontaneous_curvature);
+  CHECK(!body_shell_options(s.body().shell).spontaneous_curvature);  // b0 = the reference curvature
+  CHECK(!parse_scene(scene_to_toml(s), "round.toml").body().shell.spontaneous_curvature);
+  const Scene c = parse_scene(direct + "spontaneous_curvature = -0.5\n", "a.toml");
+  REQUIRE(body_shell_options(c.body().shell).spontaneous_curvature);
+  CHECK(*body_shell_options(c.body().shell).spontaneous_curvature == -0.5);
+  const Scene r = parse_scene(scene_to_toml(c), "round.toml");
+  REQUIRE(r.body().shell.spontaneous_curvature);
+  CHECK(*r.body().shell.spontaneous_curvature == -0.5);
+  // by thickness it has no effect and does not reach the shell
+  const Scene t = parse_scene("[shell]\nspontaneous_curvature = 1.0\n", "a.toml");
+  CHECK(!body_shell_options(t.body().shell).spontaneous_curvature);
+}
+
 TEST_CASE("subdivision structure: forces are -dE/dX at the markers, for both marker choices") {
   meshes::ShapeSpec spec;
   spec.refine = 1;

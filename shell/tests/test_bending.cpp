@@ -1,7 +1,9 @@
 // The direct bending term (B1) on the subdivision shell: closed-form energies of a uniformly
 // scaled sphere and of a plate rolled onto a cylinder (with their convergence under refinement),
 // rigid motions, force = gradient of the energy and tangent = derivative of the force by
-// differences, the modulus acting linearly, and the 6-node element refusing it.
+// differences, the modulus acting linearly, and the 6-node element refusing it; the spontaneous
+// curvature (B4): the sphere's energy in closed form for any c0, none for the sphere of radius
+// 1/c0, force and tangent by differences.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -65,6 +67,21 @@ double cylinder_error(int cells, double nu_b) {
   }
   const double exact = k_b / (2 * R * R);
   return std::abs(model.energy(x) - exact) / exact;
+}
+
+// The sphere of radius R as its own reference with the spontaneous curvature c0 (b0 = -c0 abar):
+// b = -abar / R, db = (c0 - 1/R) abar, |db|^2 = 2 (c0 - 1/R)^2, (tr db)^2 = 4 (c0 - 1/R)^2, so
+// E = 4 pi R^2 k_b (1 + nu_b) (c0 - 1/R)^2.
+double spontaneous_sphere_energy(int refine, double R, double k_b, double nu_b, double c0, Points* f = nullptr) {
+  meshes::ControlMesh c = sphere_control(refine);
+  c.x *= R;
+  ShellOptions o = direct(k_b, nu_b);
+  o.spontaneous_curvature = c0;
+  const SubdivisionShell model(c, o);
+  Points g;
+  const double E = model.internal_force(c.x, g);
+  if (f) *f = g;
+  return E;
 }
 
 }  // namespace
@@ -170,4 +187,59 @@ TEST_CASE("direct bending with nu_b = 1/2 and K_b = E h^3 / 9 is the thick shell
     CHECK(e1 == doctest::Approx(e0).epsilon(1e-9));
     if (mode != 0) CHECK(std::abs(e2 - e0) > 0.05 * e0);  // (tr db)^2 != |db|^2 off the cylinder
   }
+}
+
+TEST_CASE("spontaneous curvature: the energy of a sphere against its own curvature in closed form") {
+  const double R = 1.7, k_b = 0.6;
+  for (double nu_b : {0.0, 0.5, 1.0})
+    for (double c0 : {0.0, 0.5 / R, -1.0 / R, 2.0}) {
+      CAPTURE(nu_b);
+      CAPTURE(c0);
+      const double exact = 4 * M_PI * R * R * k_b * (1 + nu_b) * (c0 - 1 / R) * (c0 - 1 / R);
+      // ignoring c0 (b0 = the reference curvature) would give 0; the sign of c0 matters (-1/R: 4x 0's)
+      // (measured relative errors 4e-4 to 1.6e-2 on 2562 control points, largest at c0 = 1/(2R))
+      CHECK(spontaneous_sphere_energy(3, R, k_b, nu_b, c0) == doctest::Approx(exact).epsilon(0.02));
+    }
+}
+
+TEST_CASE("spontaneous curvature: a sphere of radius 1/c0 carries no bending energy or force") {
+  // E(s) of the sphere scaled by s is 4 pi k_b (1 + nu_b) (s - c0 R)^2 (b = s bbar): with c0 = 1/R
+  // no energy and no force along the radial mode, sum f.x = dE/ds = 0; with c0 = 0, 2 E(1).
+  const double R = 1.7, k_b = 0.6, nu_b = 0.5;
+  Points f0, f2, f3;
+  const double E0 = spontaneous_sphere_energy(3, R, k_b, nu_b, 0.0, &f0);
+  const double E2 = spontaneous_sphere_energy(2, R, k_b, nu_b, 1 / R, &f2);
+  const double E3 = spontaneous_sphere_energy(3, R, k_b, nu_b, 1 / R, &f3);
+  meshes::ControlMesh c2 = sphere_control(2), c3 = sphere_control(3);
+  const double w0 = (f0.cwiseProduct(R * c3.x)).sum(), w2 = (f2.cwiseProduct(R * c2.x)).sum();
+  const double w3 = (f3.cwiseProduct(R * c3.x)).sum();
+  MESSAGE("c0 = 1/R: energy / (c0 = 0's) " << E2 / E0 << " " << E3 / E0 << "; radial work / (c0 = 0's) " << w2 / w0 << " "
+                                           << w3 / w0 << "; largest nodal force / (c0 = 0's) "
+                                           << f2.cwiseAbs().maxCoeff() / f0.cwiseAbs().maxCoeff() << " "
+                                           << f3.cwiseAbs().maxCoeff() / f0.cwiseAbs().maxCoeff());
+  CHECK(w0 == doctest::Approx(2 * E0).epsilon(0.02));
+  // what is left is the limit surface's departure from the sphere (largest at the 12
+  // extraordinary vertices), and it converges: measured energy 6.2e-3 and 2.6e-3 of c0 = 0's,
+  // radial work 6.0e-3 and 2.6e-3 (642, 2562 control points); the largest nodal force, 2.1 and 1.5
+  // times c0 = 0's there, falls with the nodal area
+  CHECK(E3 < 0.005 * E0);
+  CHECK(E3 < E2 / 2);
+  CHECK(std::abs(w3) < 0.01 * w0);
+  CHECK(std::abs(w3) < std::abs(w2) / 2);
+  // the default (unset c0: b0 = the reference curvature) has exactly none
+  meshes::ControlMesh c = sphere_control(3);
+  c.x *= R;
+  CHECK(SubdivisionShell(c, direct(k_b, nu_b)).energy(c.x) == 0.0);
+}
+
+TEST_CASE("spontaneous curvature: force = gradient of the energy, tangent = derivative of the force") {
+  const meshes::ControlMesh c = sphere_control(0);
+  for (double E : {0.0, 3.0})
+    for (double c0 : {0.8, -1.3}) {
+      ShellOptions o = direct(0.25, 0.4, E);
+      o.spontaneous_curvature = c0;
+      const SubdivisionShell model(c, o);
+      testing::check_derivatives(model, testing::random_deformation(c.x, 0.12, 6), 7);
+      CHECK(model.energy(c.x) > 0);  // the reference is not stress-free
+    }
 }
