@@ -95,7 +95,7 @@ if s2:
     beta = max(1e8, 6 * 0.5 * (S1 / 2) / max(tr2 - 6 * alpha, 1e-9))
 fit = []
 for (case, P), r in sorted(by.items()):
-    if case.startswith("weak"):
+    if case.startswith("weak") or P == 0:  # (P = 0: the serial program)
         continue
     t = terms(case_size(case), P, c, alpha, beta)
     fit.append({"case": case, "ranks": P, "measured_ms": 1e3 * r["wall_s"] / SOLVES, "model_ms": 1e3 * t["total"]})
@@ -104,48 +104,68 @@ for (case, P), r in sorted(by.items()):
 # (assumptions: alpha = 2 us per message, 12.5 GB/s per node shared by 32 ranks of a node in an
 # all-to-all, compute constants of this machine's cores).
 CL_ALPHA, CL_NODE_BW, CL_RPN = 2e-6, 12.5e9, 32
+def project(big):
+    rows = []
+    for P in [1, 4, 16, 64, 128, 256, 512, 1024, 2048, 4096]:
+        beta_p = CL_NODE_BW / min(P, CL_RPN) if P > 1 else 1e12
+        t = terms(big, P, c, CL_ALPHA, beta_p)
+        slab_ok = big["nz"] >= 2 * P
+        # pencils (P = q x q over y and z): two transposes over q = sqrt(P) ranks each, twice the volume
+        q = math.sqrt(P)
+        Sb = 16 * (big["nx"] // 2 + 1) * big["ny"] * big["nz"] / P  # bytes of one field's spectrum per rank
+        pen = dict(t)
+        pen["transpose"] = 6 * (2 * c["copy"] * Sb + 2 * (q - 1) * CL_ALPHA + 2 * (q - 1) / q * Sb / beta_p)
+        pen["total"] = sum(v for k, v in pen.items() if k != "total")
+        rows.append({"ranks": P, "slabs_possible": slab_ok, **{f"{k}_ms": 1e3 * v for k, v in t.items()},
+                     "pencil_transpose_ms": 1e3 * pen["transpose"], "pencil_total_ms": 1e3 * pen["total"]})
+    return rows
+
+
 big = dict(nx=512, ny=512, nz=512, M=2048 * 2562, B=2048)
-proj = []
-for P in [1, 64, 128, 256, 512, 1024, 2048, 4096]:
-    beta_p = CL_NODE_BW / min(P, CL_RPN) if P > 1 else 1e12
-    t = terms(big, P, c, CL_ALPHA, beta_p)
-    slab_ok = big["nz"] >= 2 * P
-    # pencils (P = p x p over y and z): two transposes over sqrt(P) ranks each, the same volume
-    q = math.sqrt(P)
-    pen = dict(t)
-    Sb = 16 * (big["nx"] // 2 + 1) * big["ny"] * big["nz"] / P  # bytes of one field's spectrum per rank
-    pen["transpose"] = 6 * (2 * c["copy"] * Sb + 2 * (q - 1) * CL_ALPHA + 2 * (q - 1) / q * Sb / beta_p)
-    pen["total"] = sum(v for k, v in pen.items() if k != "total")
-    proj.append({"ranks": P, "slabs_possible": slab_ok, **{f"{k}_ms": 1e3 * v for k, v in t.items()},
-                 "pencil_transpose_ms": 1e3 * pen["transpose"], "pencil_total_ms": 1e3 * pen["total"]})
+one = dict(nx=512, ny=512, nz=512, M=10242, B=1)
+proj = project(big)
+proj_one = project(one)
+
+
+def crossover(rows):  # the first rank count where the transposes cost more than the FFTs and mode solves
+    for r in rows:
+        if r["ranks"] > 1 and r["transpose_ms"] > r["fft_ms"] + r["modes_ms"]:
+            return r["ranks"]
+    return None
+
 
 res = {"constants": c, "alpha_shared_s": alpha, "beta_shared_Bps": beta, "fit": fit,
        "cluster": {"alpha_s": CL_ALPHA, "node_bandwidth_Bps": CL_NODE_BW, "ranks_per_node": CL_RPN},
-       "projection_case": "512^3, 2048 capsules x 2562 nodes", "projection": proj}
+       "projection_case": "512^3, 2048 capsules x 2562 nodes", "projection": proj,
+       "projection_one_capsule": proj_one, "transposes_dominate_from_ranks": crossover(proj_one)}
 (out / "scaling_model.json").write_text(json.dumps(res, indent=2) + "\n")
 with open(out / "scaling_model.csv", "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=list(proj[0]))
+    w = csv.DictWriter(f, fieldnames=["case"] + list(proj[0]))
     w.writeheader()
-    w.writerows(proj)
+    w.writerows([{"case": "suspension", **r} for r in proj] + [{"case": "one_capsule", **r} for r in proj_one])
 print("fit (ms per fluid solve, measured vs model):")
 for x in fit:
     print(f"  {x['case']:16s} P={x['ranks']}  {x['measured_ms']:8.1f}  {x['model_ms']:8.1f}")
 print(f"shared memory: beta = {beta / 1e9:.2f} GB/s (fitted), alpha = {alpha * 1e6:.1f} us (assumed)")
-print("projection, 512^3 with 2048 capsules, ms per fluid solve:")
 keys = ["fft", "modes", "transpose", "ghosts", "reduce", "shell", "spread", "other", "rest", "total"]
-print(f"{'P':>6s} {'slabs':>6s} " + " ".join(f"{k:>9s}" for k in keys) + f" {'pencil tr':>9s} {'pencil tot':>10s}")
-for p in proj:
-    print(f"{p['ranks']:6d} {str(p['slabs_possible']):>6s} " + " ".join(f"{p[k + '_ms']:9.1f}" for k in keys)
-          + f" {p['pencil_transpose_ms']:9.1f} {p['pencil_total_ms']:10.1f}")
+for title, rows in [("512^3 with 2048 capsules (2562 nodes each)", proj), ("512^3 with one capsule (10242 nodes)", proj_one)]:
+    print(f"projection, {title}, ms per fluid solve (cluster: alpha {CL_ALPHA * 1e6:g} us, "
+          f"{CL_NODE_BW / 1e9:g} GB/s per node, {CL_RPN} ranks per node):")
+    print(f"{'P':>6s} {'slabs':>6s} " + " ".join(f"{k:>9s}" for k in keys) + f" {'pencil tr':>9s} {'pencil tot':>10s}")
+    for p in rows:
+        print(f"{p['ranks']:6d} {str(p['slabs_possible']):>6s} " + " ".join(f"{p[k + '_ms']:9.1f}" for k in keys)
+              + f" {p['pencil_transpose_ms']:9.1f} {p['pencil_total_ms']:10.1f}")
+print(f"one capsule: the transposes cost more than the FFTs and mode solves from P = {crossover(proj_one)}")
 try:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     P = [p["ranks"] for p in proj[1:]]
-    for k in ["fft", "transpose", "spread", "shell", "other", "total"]:
+    for k in ["fft", "transpose", "reduce", "spread", "other", "total"]:
         ax.loglog(P, [p[k + "_ms"] for p in proj[1:]], marker="o", label=k)
     ax.loglog(P, [p["pencil_total_ms"] for p in proj[1:]], "k--", label="total, pencils")
+    ax.loglog(P, [p["total_ms"] for p in proj_one[1:]], "k:", marker="s", label="total, one capsule")
     ax.set_xlabel("ranks")
     ax.set_ylabel("ms per fluid solve (model)")
     ax.set_title("512^3, 2048 capsules: projected cost per solve")

@@ -16,7 +16,7 @@ def loop_seconds(label):
     """Wall time of the time loop: the time series' wall_seconds from the first output (t = 0,
     after the set-up) to the last."""
     with open(out / "runs" / label / "timeseries.csv") as f:
-        rows = list(csv.DictReader(f))
+        rows = [r for r in csv.DictReader(f) if r.get("body", "0") == "0"]
     w = [float(r["wall_seconds"]) for r in rows]
     return max(w) - min(w)
 
@@ -24,9 +24,9 @@ def loop_seconds(label):
 def load(label):
     s = json.loads((out / "runs" / label / "summary.json").read_text())
     c = s["cost"]
-    m = c["mpi"]["max_over_ranks"]
+    m = c.get("mpi", {}).get("max_over_ranks", {})  # (a serial run has no split of the slab solve)
     row = {"wall_s": loop_seconds(label), "setup_s": c["wall_seconds"] - loop_seconds(label), "solves": c["fluid_solves"]}
-    row.update({p: m[p + "_s"] for p in PHASES})
+    row.update({p: m.get(p + "_s", float("nan")) for p in PHASES})
     row["markers"] = sum(b.get("markers", 0) for b in s.get("bodies", [])) if s.get("bodies") else None
     row["grid"] = s.get("grid_cells") or s.get("physics", {}).get("grid_cells")
     return row
@@ -50,20 +50,23 @@ for case, reps in sorted(groups.items()):
     rows.append(row)
 by = {(r["case"], r["ranks"]): r for r in rows}
 for r in rows:
-    one = by.get((r["case"], 1))
-    if one:
+    one, ser = by.get((r["case"], 1)), by.get((r["case"], 0))
+    weak = r["case"].startswith("weak")
+    if one and r["ranks"] > 0:
         r["speedup"] = one["wall_s"] / r["wall_s"]
-        weak = r["case"].startswith("weak")
         r["efficiency"] = r["speedup"] if weak else r["speedup"] / r["ranks"]  # weak: T1 / TP
+    if ser:
+        r["speedup_vs_serial"] = ser["wall_s"] / r["wall_s"]
 with open(out / "scaling.csv", "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=list(rows[0]))
+    w = csv.DictWriter(f, fieldnames=sorted({k for r in rows for k in r}, key=lambda k: list(rows[-1]).index(k) if k in rows[-1] else 99))
     w.writeheader()
     w.writerows(rows)
 (out / "scaling.json").write_text(json.dumps({"rows": rows}, indent=2) + "\n")
-hdr = ["case", "P", "setup s", "loop s", "ms/solve", "speed-up", "eff."] + [p.replace("fluid_", "") for p in PHASES]
+hdr = ["case", "P", "setup s", "loop s", "ms/solve", "speed-up", "eff.", "vs serial"] + [p.replace("fluid_", "") for p in PHASES]
 print(" ".join(f"{h:>11s}" for h in hdr))
 for r in rows:
     vals = [r["case"], str(r["ranks"]), f"{r['setup_s']:.3f}", f"{r['wall_s']:.3f}", f"{r['wall_per_solve_ms']:.1f}",
-            f"{r.get('speedup', float('nan')):.2f}", f"{r.get('efficiency', float('nan')):.2f}"]
+            f"{r.get('speedup', float('nan')):.2f}", f"{r.get('efficiency', float('nan')):.2f}",
+            f"{r.get('speedup_vs_serial', float('nan')):.2f}"]
     vals += [f"{r[p + '_s']:.3f}" for p in PHASES]
     print(" ".join(f"{v:>11s}" for v in vals))
