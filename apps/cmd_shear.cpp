@@ -35,6 +35,7 @@ struct Args {
   bool resume = false, overwrite = false, force = false, strict = false, no_plot = false, quiet = false, print_default = false, json = false;
   double stop_at = -1;
   int threads = 0, dense_degree = 3;
+  long stop_after_steps = -1;
 };
 
 extern "C" void on_signal(int) { coupling::request_stop(); }
@@ -56,6 +57,7 @@ void run(const Args& a) {
   o.strict = a.strict;
   o.progress = !a.quiet;
   o.stop_at = a.stop_at;
+  o.stop_after_steps = a.stop_after_steps;
   o.dense_degree = a.dense_degree;
   if (a.force && !a.resume) throw Error("--force: only with --resume");
   if (a.threads > 0) fluid::set_threads(a.threads);
@@ -129,6 +131,9 @@ const RegisterCommand reg("shear", "a capsule in simple shear flow from a scene 
   sub.add_flag("--strict", a->strict, "a failed run check ([checks]) or a key without effect stops the run with exit 2");
   sub.add_option("--stop-at", a->stop_at, "stop exactly at this time with a checkpoint (then --resume)")
       ->check(option_checks::positive());
+  sub.add_option("--stop-after-steps", a->stop_after_steps,
+                 "stop as Ctrl-C would after this many steps (checkpoint written, exit 2; then --resume)")
+      ->check(CLI::NonNegativeNumber);
   sub.add_option("--dense-degree", a->dense_degree, "degree of the dense-output interpolant (1-3)")
       ->check(CLI::Range(1, 3))
       ->capture_default_str();

@@ -21,7 +21,7 @@ namespace {
 // The exit of a failed command: in an MPI job the other ranks may be waiting in a collective, so the
 // whole job ends (every rank that fails says why, with its rank).
 int fail(int code, const std::string& message) {
-  if (capsflow::comm::size() > 1) capsflow::comm::abort(code, message);
+  if (capsflow::comm::size() > 1 && !capsflow::comm::collective_error()) capsflow::comm::abort(code, message);
   std::cerr << "capsflow: " << message << "\n";
   capsflow::comm::finalize();
   return code;

@@ -70,6 +70,10 @@ void finalize() {
 #endif
 }
 
+bool g_collective_error = false;
+void mark_collective_error() { g_collective_error = true; }
+bool collective_error() { return g_collective_error; }
+
 bool active() { return g_active; }
 int rank() { return g_rank; }
 int size() { return g_size; }

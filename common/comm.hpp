@@ -20,6 +20,10 @@ void barrier();
 // Ends every rank of the job with `code` after printing `message` (rank-prefixed) on this rank's
 // stderr; ranks other than 0 wait 2 s first (if rank 0 fails too, its abort ends them).
 [[noreturn]] void abort(int code, const std::string& message);
+// An error that every rank raises at the same point (the ranks agreed on it, e.g. an interrupt):
+// the job may then end normally with its exit code instead of being aborted.
+void mark_collective_error();
+bool collective_error();
 // The largest / the sum over the ranks (a no-op when not active).
 double max(double x);
 double sum(double x);

@@ -114,6 +114,7 @@ nlohmann::json Simulation::Parts::run() {
   }
   if (interrupted) {
     summary("interrupted", nullptr);
+    comm::mark_collective_error();  // (every rank stops at this step: the ranks agreed on it)
     throw Error("interrupted at t = " + std::to_string(ctl->state().t) + ": checkpoint written to " + ckpt_path +
                 " (continue with --resume)");
   }

@@ -22,6 +22,15 @@ run() {  # name, launcher (serial | npN), scene, args...
   [[ $how == np* ]] && pre=("${mpirun_[@]}" -np "${how#np}")
   "${pre[@]}" "$cf" shear "$scene" "$@" --out "$out/$name" --overwrite --quiet > /dev/null
 }
+interrupted() {  # the same as run, stopped as by Ctrl-C after N steps: name, launcher, N, scene, args...
+  local name=$1 how=$2 n=$3 scene=$4
+  shift 4
+  local pre=()
+  [[ $how == np* ]] && pre=("${mpirun_[@]}" -np "${how#np}")
+  local rc=0
+  "${pre[@]}" "$cf" shear "$scene" "$@" --stop-after-steps "$n" --out "$out/$name" --overwrite --quiet > /dev/null 2>&1 || rc=$?
+  [[ $rc == 2 ]] || { echo "same_answers: $name: exit $rc, expected 2 (interrupted)"; exit 1; }
+}
 resume() {  # name, launcher, args...
   local name=$1 how=$2
   shift 2
@@ -66,6 +75,15 @@ run re_restart_np2_np1 np2 "$S/sphere_nh_G0.1.toml" "${re[@]}" --stop-at 0.5
 resume re_restart_np2_np1 np1
 run re_restart_np2_serial np2 "$S/sphere_nh_G0.1.toml" "${re[@]}" --stop-at 0.5
 resume re_restart_np2_serial serial
+# interrupted after 20 steps on 2 ranks (as by Ctrl-C: no step is cut), resumed on 1 rank, on 3, serially
+interrupted int_np2_np1 np2 20 "$S/sphere_nh_G0.1.toml" "${small[@]}"
+resume int_np2_np1 np1
+interrupted int_np2_np3 np2 20 "$S/sphere_nh_G0.1.toml" "${small[@]}"
+resume int_np2_np3 np3
+interrupted int_np2_serial np2 20 "$S/sphere_nh_G0.1.toml" "${small[@]}"
+resume int_np2_serial serial
+interrupted re_int_np2_np1 np2 10 "$S/sphere_nh_G0.1.toml" "${re[@]}"
+resume re_int_np2_np1 np1
 # stopped at t = 1 (the step before it is cut to end there) and resumed: on the same 2 ranks (the
 # reference), on 1 rank, serially; and a serial run stopped and resumed the same way
 run restart_np2_np2 np2 "$S/sphere_nh_G0.1.toml" "${small[@]}" --stop-at 1
