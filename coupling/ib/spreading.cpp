@@ -206,16 +206,11 @@ void spread(const Stencil& s, const Points& F, fluid::MacField& f, bool accumula
 }
 
 void spread(const Stencil& s, const Points& F, fluid::MacField& f, ForceSupport& nonzero) {
-  spread_impl(s, F, f, false, nonzero);  // (a field of the wrong size is made anew, zero)
-  const std::vector<int>& load = s.plane_load();
-  int k0 = 0, k1 = int(load.size());
-  while (k0 < k1 && load[std::size_t(k0)] == 0) ++k0;
-  while (k1 > k0 && load[std::size_t(k1 - 1)] == 0) --k1;
-  nonzero = {k0, k1, s.rows()[0], s.rows()[1]};
+  spread(s, F, f, nonzero, 0, std::numeric_limits<int>::max());
 }
 
 void spread(const Stencil& s, const Points& F, fluid::MacField& f, ForceSupport& nonzero, int p0, int p1) {
-  spread_impl(s, F, f, false, nonzero, p0, p1);
+  spread_impl(s, F, f, false, nonzero, p0, p1);  // (a field of the wrong size is made anew, zero)
   const std::vector<int>& load = s.plane_load();
   int k0 = 0, k1 = int(load.size());
   while (k0 < k1 && load[std::size_t(k0)] == 0) ++k0;

@@ -11,23 +11,16 @@
 #include "fluid/stokes_banded.hpp"
 #include "fluid/stokes_fft.hpp"
 #include "fluid/stokes_window.hpp"
+#include "fluid/tests/random_force.hpp"
 #include "fluid/threads.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 using namespace capsflow::fluid;
+using capsflow::fluid::testing::random_force;
 
 namespace {
-MacField random_force(const Grid& g, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> d(-1, 1);
-  MacField f(g);
-  for (int c = 0; c < 3; ++c)
-    for (auto& x : f[c]) x = d(rng);
-  for (std::size_t n = 0; n < g.plane(); ++n) f.w[n] = f.w[g.cells() + n] = 0;
-  return f;
-}
 // max |alpha u - beta L u + G p - f| and max |D u|
 std::pair<double, double> residual(const Grid& g, double alpha, double beta, const MacField& u, const Field& p,
                                    const MacField& f, const Walls& walls) {

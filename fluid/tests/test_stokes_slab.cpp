@@ -12,8 +12,10 @@
 
 #include "fluid/stokes_fft.hpp"
 #include "fluid/stokes_slab.hpp"
+#include "fluid/tests/random_force.hpp"
 
 using namespace capsflow::fluid;
+using capsflow::fluid::testing::random_force;
 
 namespace {
 int failures = 0, rank = 0, size = 1;
@@ -24,15 +26,6 @@ void check(bool ok, const char* what, double value) {
   std::fprintf(stderr, "test_stokes_slab (rank %d of %d): FAILED %s (%.3e)\n", rank, size, what, value);
 }
 
-MacField random_force(const Grid& g, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> d(-1, 1);
-  MacField f(g);
-  for (int c = 0; c < 3; ++c)
-    for (auto& x : f[c]) x = d(rng);
-  for (std::size_t n = 0; n < g.plane(); ++n) f.w[n] = f.w[g.cells() + n] = 0;
-  return f;
-}
 
 // One case: the slab solve (all planes gathered) against the serial solve of the same force.
 void compare(const Grid& g, double alpha, const Walls& walls) {
