@@ -7,13 +7,7 @@
 
 #include "common/error.hpp"
 #include "fluid/gmres_cycle.hpp"
-#ifdef CAPSFLOW_HAVE_MPI
 #include "fluid/stokes_slab.hpp"
-#else
-namespace capsflow::fluid {
-class StokesSlab {};  // (a build without MPI never makes one)
-}  // namespace capsflow::fluid
-#endif
 
 namespace capsflow::fluid {
 
@@ -101,23 +95,15 @@ void StokesVarMu::precond(const double* r, double* z) {
 StokesVarMu::~StokesVarMu() = default;
 
 void StokesVarMu::distribute() {
-#ifdef CAPSFLOW_HAVE_MPI
   if (opt_.method != KrylovOptions::Method::Local) throw Error("StokesVarMu: a distributed solve takes the Local method only");
-  slab_ = std::make_unique<StokesSlab>(g_, alpha_, beta_ * mu_ref_);
+  slab_ = std::make_unique<StokesSlab>(g_, alpha_, beta_ * mu_ref_);  // (throws without MPI)
   windowed_ = false;
-#else
-  throw Error("StokesVarMu: a distributed solve needs a build with MPI");
-#endif
 }
 
 void StokesVarMu::slab_solve(const MacField& src, MacField& u, Field& p, const Walls& walls) {
-#ifdef CAPSFLOW_HAVE_MPI
   slab_->set_coefficients(alpha_, beta_ * mu_ref_);
   slab_->solve(src, u, &p, walls);
   slab_->gather(u, 0, g_.nz, &p);
-#else
-  (void)src, (void)u, (void)p, (void)walls;
-#endif
 }
 
 KrylovReport StokesVarMu::solve(const MacField& f, MacField& u, Field& p, const Walls& walls, bool guess) {

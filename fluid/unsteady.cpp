@@ -4,13 +4,7 @@
 
 #include "common/error.hpp"
 #include "common/profile.hpp"
-#ifdef CAPSFLOW_HAVE_MPI
 #include "fluid/stokes_slab.hpp"
-#else
-namespace capsflow::fluid {
-class StokesSlab {};  // (a build without MPI never makes one)
-}  // namespace capsflow::fluid
-#endif
 
 namespace capsflow::fluid {
 
@@ -18,11 +12,7 @@ UnsteadyStokes::UnsteadyStokes(const Grid& g, const FlowParams& prm, double thet
                                bool measure, bool distributed)
     : g_(g), prm_(prm), theta_(theta), walls_(Walls::shear(prm.shear_rate, g)), fft_(g, 0.0, prm.mu, measure),
       kopt_(kopt), rhs_(g), tmp_(g), nprev_(g) {
-#ifdef CAPSFLOW_HAVE_MPI
-  if (distributed) slab_ = std::make_unique<StokesSlab>(g, 0.0, prm.mu);
-#else
-  if (distributed) throw Error("UnsteadyStokes: a distributed solve needs a build with MPI");
-#endif
+  if (distributed) slab_ = std::make_unique<StokesSlab>(g, 0.0, prm.mu);  // (throws without MPI)
   reset();
 }
 
@@ -66,12 +56,10 @@ void UnsteadyStokes::step(const MacField& f, double dt) {
   }
   for (std::size_t n = 0; n < g_.plane(); ++n) rhs_.w[n] = rhs_.w[g_.cells() + n] = 0;
   if (slab_) {
-#ifdef CAPSFLOW_HAVE_MPI
     if (varmu_on_) throw Error("UnsteadyStokes: no variable viscosity in a distributed solve");
     slab_->set_coefficients(alpha, th * prm_.mu);
     slab_->solve(rhs_, u_, &p_, walls_);
     slab_->gather(u_, 0, g_.nz, &p_);
-#endif
   } else if (!varmu_on_) {
     fft_.set_coefficients(alpha, th * prm_.mu);  // free: no stored factors
     fft_.solve(rhs_, u_, p_, walls_);

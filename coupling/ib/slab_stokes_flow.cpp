@@ -9,21 +9,11 @@
 #include "common/error.hpp"
 #include "common/profile.hpp"
 #include "common/timer.hpp"
-#ifdef CAPSFLOW_HAVE_MPI
 #include "fluid/stokes_slab.hpp"
-#endif
 
 namespace capsflow::coupling {
 
-bool distributed_flow_available() {
-#ifdef CAPSFLOW_HAVE_MPI
-  return comm::active();
-#else
-  return false;
-#endif
-}
-
-#ifdef CAPSFLOW_HAVE_MPI
+bool distributed_flow_available() { return comm::active(); }  // (never without MPI: comm starts none)
 
 SlabStokesFlow::SlabStokesFlow(const fluid::Grid& g, double viscosity, const BackgroundFlow& background)
     : g_(g), bg_(background), slab_(std::make_unique<fluid::StokesSlab>(g, 0.0, viscosity)) {
@@ -86,27 +76,5 @@ void SlabStokesFlow::load_state(std::istream& is) {
   if (k[2] != -1) throw Error("checkpoint holds a variable-viscosity state: not an MPI run's (lambda = 1 only)");
 }
 
-#else
-
-}  // namespace capsflow::coupling
-namespace capsflow::fluid {
-class StokesSlab {};  // (a build without MPI never makes one)
-}  // namespace capsflow::fluid
-namespace capsflow::coupling {
-
-SlabStokesFlow::SlabStokesFlow(const fluid::Grid& g, double, const BackgroundFlow& background) : g_(g), bg_(background) {
-  throw Error("this capsflow was built without MPI (libopenmpi-dev, libfftw3-mpi-dev; CAPSFLOW_MPI)");
-}
-SlabStokesFlow::~SlabStokesFlow() = default;
-int SlabStokesFlow::planes_k0() const { return 0; }
-int SlabStokesFlow::planes_k1() const { return g_.nz; }
-void SlabStokesFlow::run(const fluid::MacField&, fluid::MacField&, fluid::Field*, bool, int, int) {}
-void SlabStokesFlow::solve(const fluid::MacField&, double, fluid::MacField&) {}
-void SlabStokesFlow::solve_disturbance(const fluid::MacField&, fluid::MacField&) {}
-bool SlabStokesFlow::field(const fluid::MacField&, fluid::MacField&, fluid::Field&) { return false; }
-void SlabStokesFlow::save_state(std::ostream&) const {}
-void SlabStokesFlow::load_state(std::istream&) {}
-
-#endif
 
 }  // namespace capsflow::coupling
