@@ -7,6 +7,7 @@
 #include <cstring>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "common/error.hpp"
@@ -33,6 +34,7 @@ public:
     return *this;
   }
   const std::string& bytes() const { return b_; }
+  std::string take() { return std::move(b_); }  // the bytes, leaving the writer empty
 
 private:
   std::string b_;

@@ -80,6 +80,8 @@ public:
   // Local: the next warm start extrapolates the last two solutions of the same kind,
   // (1 + r) X_1 - r X_0 (0: the last one; unused after a cold solve). Holds for one solve.
   void set_extrapolation(double r) { extrap_ = r; }
+  // Hint for the next solve only: f vanishes off the planes [k0, k1) (cells; w: faces k0..k1-1).
+  void set_source_planes(int k0, int k1) { src_k0_ = k0, src_k1_ = k1; }
   // Local, steady (alpha = 0): the caller reads u, p only on the cells k0 <= k < k1 (and w on the
   // faces k0..k1). Every uniform solve then runs on a window of planes (StokesWindow) holding them
   // and the defect's faces with their stencils, unless it would span most of the box.
@@ -164,6 +166,7 @@ private:
   Field pi_, dpi_, pprev_, pprev2_;
   bool have_prev_ = false, have_prev2_ = false;
   double extrap_ = 0;                      // the next warm start's extrapolation (set_extrapolation)
+  int src_k0_ = 0, src_k1_ = 0;            // the next source's planes (set_source_planes; empty: all)
   int mu_k0_ = 0, mu_k1_ = -1;
   long mu_version_ = 0, couette_version_ = -1;  // the Couette flow's defect, cached per viscosity field
   double couette_walls_[2] = {0, 0}, couette_ref2_ = 0;  // planes where mu may differ from mu_ref (-1: the whole box)

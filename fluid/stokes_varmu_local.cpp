@@ -246,12 +246,15 @@ void StokesVarMu::first_solve(const MacField& f, const Eigen::VectorXd& e0, cons
 // Couette flow of the walls (the same for cold and warm starts). The Couette flow's defect depends
 // on the viscosity and the walls only: computed once per field.
 double StokesVarMu::driving_norm2(const MacField& f, const Walls& walls) {
-  double ref2 = 0;
-  for (int c = 0; c < 3; ++c)
-    for (double x : f[c]) ref2 += x * x;
+  double ref2 = 0;  // (f is zero off the source's planes)
+  const std::size_t pl = g_.plane();
+  for (int c = 0; c < 3; ++c) {
+    const std::size_t b = src_k1_ > src_k0_ ? std::min(f[c].size(), std::size_t(src_k0_) * pl) : 0;
+    const std::size_t e = src_k1_ > src_k0_ ? std::min(f[c].size(), std::size_t(src_k1_) * pl) : f[c].size();
+    ref2 += Eigen::Map<const Eigen::VectorXd>(f[c].data() + b, Eigen::Index(e - b)).squaredNorm();
+  }
   if (walls.u_bottom == 0 && walls.u_top == 0) return ref2;
   if (couette_version_ != mu_version_ || couette_walls_[0] != walls.u_bottom || couette_walls_[1] != walls.u_top) {
-    const std::size_t pl = g_.plane();
     const int c0 = std::max(0, ek0_ - 1), c1 = std::min(g_.nz, ek1_ + 1);  // the planes N reads
     for (int k = c0; k < c1; ++k) {  // discrete Couette flow at the u cell centres
       const double uk = walls.u_bottom + (walls.u_top - walls.u_bottom) * (k + 0.5) / g_.nz;
@@ -260,7 +263,8 @@ double StokesVarMu::driving_norm2(const MacField& f, const Walls& walls) {
       std::fill(du_.v.begin() + b, du_.v.begin() + e, 0.0);
       std::fill(du_.w.begin() + b, du_.w.begin() + e + std::ptrdiff_t(pl), 0.0);
     }
-    dpi_.assign(g_.cells(), 0.0);
+    dpi_.resize(g_.cells());  // (zero where N reads it)
+    std::fill(dpi_.begin() + std::ptrdiff_t(std::size_t(c0) * pl), dpi_.begin() + std::ptrdiff_t(std::size_t(c1) * pl), 0.0);
     Eigen::VectorXd nc;
     defect(du_, dpi_, walls, nc);
     couette_ref2_ = nc.squaredNorm();
@@ -371,6 +375,7 @@ KrylovReport StokesVarMu::solve_local(const MacField& f, MacField& u, Field& p, 
   rep.converged = rn <= target;
   keep_solution(u, p, warm);
   extrap_ = 0;
+  src_k0_ = src_k1_ = 0;
   return last_ = rep;
 }
 

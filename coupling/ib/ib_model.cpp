@@ -43,7 +43,7 @@ void IBModel::update_viscosity(const Points& X) {
   const std::size_t pl = g.plane();
   if (cutoff_ > 0 && k1 - k0 <= (3 * g.nz) / 5) {
     if (!pwin_) pwin_ = std::make_unique<fluid::PoissonWindow>(g);
-    indicator_gradient(g, body_.surface(), Xs, G_, 4, kernel_);
+    indicator_gradient(g, body_.surface(), Xs, G_, 4, kernel_, gstencil_, g_nonzero_);
     if (pwin_->k0() > k0 || pwin_->k1() < k1) pwin_->set_window(std::max(0, k0 - 2), std::min(g.nz, k1 + 2));
     if (psi_.size() != g.cells()) psi_.assign(g.cells(), 0.0);
     const int a = std::min(psi_k0_, pwin_->k0()), b = std::max(psi_k1_, pwin_->k1());
@@ -63,6 +63,7 @@ void IBModel::update_viscosity(const Points& X) {
     return;
   }
   indicator_function(g, *poisson_, body_.surface(), Xs, psi_, &G_, 4, cutoff_, kernel_);
+  g_nonzero_ = ForceSupport{};  // (G_ written whole: anywhere)
   psi_volume_ = indicator_volume(g, psi_);
   for (std::size_t i = 0; i < psi_.size(); ++i) mu_[i] = 1.0 + (lambda_ - 1.0) * psi_[i];  // eq. (3)
   psi_k0_ = 0;
@@ -165,9 +166,8 @@ double IBModel::self_mobility(const Points& X, int samples) {
 }
 
 namespace {
-// An output stream's buffer appending to a string that keeps its capacity between uses: the state is
-// saved at every sound step (the rollback point), and a new growing buffer each time cost more in
-// page faults and copies than the bytes themselves.
+// An output stream's buffer appending to a string that keeps its capacity between uses (the
+// rollback point is saved at every sound step).
 class StringSink : public std::streambuf {
 public:
   explicit StringSink(std::string& s) : s_(s) { s_.clear(); }
@@ -188,17 +188,29 @@ private:
 }  // namespace
 
 std::string IBModel::save_state() const {
-  StringSink sink(state_buf_);
+  std::string s;
+  s.reserve(state_bytes_);  // (the last state's size: no regrowth)
+  StringSink sink(s);
   std::ostream o(&sink);
   flow_.save_state(o);
-  if (lambda_ == 1.0) return state_buf_;
+  if (lambda_ == 1.0) return s;
   o.write(reinterpret_cast<const char*>(&nh_), sizeof nh_);  // the extrapolation's markers
   for (int h = 2 - nh_; h < 2; ++h) {
     const long n = long(Xh_[h].rows());
     o.write(reinterpret_cast<const char*>(&n), sizeof n);
     o.write(reinterpret_cast<const char*>(Xh_[h].data()), std::streamsize(sizeof(double) * Xh_[h].size()));
   }
-  return state_buf_;
+  state_bytes_ = s.size();
+  return s;
+}
+
+void IBModel::save_rollback_state(std::string& out) const {
+  StringSink sink(out);
+  std::ostream o(&sink);
+  flow_.save_rollback_state(o);
+  if (lambda_ == 1.0) return;
+  const int nh = 0;  // (the warm start is dropped, and with it the markers of its extrapolation)
+  o.write(reinterpret_cast<const char*>(&nh), sizeof nh);
 }
 
 void IBModel::load_state(const std::string& bytes) {

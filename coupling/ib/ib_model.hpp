@@ -41,6 +41,7 @@ public:
   // Velocity at X due to given forces F at X (no background flow): U = J S F (via the flow solve).
   void mobility(const Points& X, const Points& F, Points& U) override;
   std::string save_state() const override;
+  void save_rollback_state(std::string& out) const override;  // no warm start: the next solve is cold
   void load_state(const std::string& bytes) override;
   // The flow field (whole box, velocity and pressure) of the markers at X under their forces, for
   // output (FlowSolver::field); false if the flow solver has none.
@@ -66,10 +67,12 @@ private:
   Stencil stencil_;
   fluid::MacField f_, u_, G_;
   ForceSupport f_nonzero_;  // planes and rows of f_ that may be nonzero
+  Stencil gstencil_;        // the indicator's surface quadrature points
+  ForceSupport g_nonzero_;  // planes and rows of G_ that may be nonzero
   Points F_;
   Points Xh_[2];  // lambda != 1: the markers of the last two velocity evaluations (Xh_[1] the last)
   int nh_ = 0;    // how many of them hold
-  mutable std::string state_buf_;  // save_state's buffer (its capacity kept)
+  mutable std::size_t state_bytes_ = 0;  // the last saved state's size
 };
 
 }  // namespace capsflow::coupling

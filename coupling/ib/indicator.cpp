@@ -45,6 +45,13 @@ void indicator_gradient(const fluid::Grid& g, const meshes::SurfaceMesh& mesh, c
   spread(st, minus_n, G, false);
 }
 
+void indicator_gradient(const fluid::Grid& g, const meshes::SurfaceMesh& mesh, const Points& x,
+                        fluid::MacField& G, int degree, Kernel kernel, Stencil& st, ForceSupport& nonzero) {
+  const SurfaceQuadrature s = surface_quadrature(mesh, x, degree);
+  st.build(g, s.x, "surface quadrature point", kernel);
+  spread(st, -s.n_area, G, nonzero);  // eq. (59)
+}
+
 void indicator_function(const fluid::Grid& g, fluid::PoissonFFT& poisson, const meshes::SurfaceMesh& mesh,
                         const Points& x, fluid::Field& psi, fluid::MacField* G_out, int degree, double cutoff,
                         Kernel kernel) {

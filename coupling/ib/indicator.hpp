@@ -9,6 +9,7 @@
 // Neumann walls, fixes the constant so that Psi averages 0 on the two wall-adjacent cell layers,
 // and clamps to [0, 1] (hard clamp, no smoothing: the kernel already smears the jump over ~3 h).
 #include "coupling/ib/ib_kernel.hpp"
+#include "coupling/ib/spreading.hpp"
 #include "fluid/poisson.hpp"
 #include "meshes/surface_mesh.hpp"
 
@@ -27,6 +28,11 @@ SurfaceQuadrature surface_quadrature(const meshes::SurfaceMesh& mesh, const Poin
 // G of eq. (59) on the MAC faces (overwritten). Throws if the surface reaches a wall's band.
 void indicator_gradient(const fluid::Grid& g, const meshes::SurfaceMesh& mesh, const Points& x,
                         fluid::MacField& G, int degree = 4, Kernel kernel = Kernel::Roma3);
+
+// The same with the caller's stencil (rebuilt here, its storage kept) and G's support: only the
+// planes and rows an earlier call may have left nonzero are cleared (spreading.hpp).
+void indicator_gradient(const fluid::Grid& g, const meshes::SurfaceMesh& mesh, const Points& x,
+                        fluid::MacField& G, int degree, Kernel kernel, Stencil& st, ForceSupport& nonzero);
 
 // Psi at the cell centres (58): G, Poisson solve, constant, clamp. `poisson` must be built on g
 // (the projection's solver can be shared). G_out, if given, receives G.

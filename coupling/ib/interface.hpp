@@ -83,6 +83,9 @@ public:
   // Committed state for checkpoints (steady solvers have none).
   virtual void save_state(std::ostream& /*os*/) const {}
   virtual void load_state(std::istream& /*is*/) {}
+  // The same for a rollback point: what only speeds up the next solve (a warm start) may be left
+  // out, so that saving it at every step costs nothing; load_state reads it.
+  virtual void save_rollback_state(std::ostream& os) const { save_state(os); }
 };
 
 }  // namespace capsflow::coupling

@@ -101,6 +101,7 @@ void SteadyStokesFlow::run(const fluid::MacField& f, fluid::MacField& u, bool ba
   const fluid::Walls walls = background ? bg_.walls(g_) : fluid::Walls{};
   if (u.u.size() != g_.size(fluid::Comp::U)) u = fluid::MacField(g_);
   if (varmu_on_) {
+    if (fk1_ > fk0_ && !(background && bg_.driven())) varmu_->set_source_planes(fk0_, fk1_);
     const fluid::KrylovReport r =
         varmu_->solve(background ? driving(f) : f, u, p_, walls, use_warm_ && warm_ == int(background));
     warm_ = int(background);
@@ -181,6 +182,14 @@ void SteadyStokesFlow::save_state(std::ostream& os) const {
   const int w = varmu_ ? warm_ : -1;
   os.write(reinterpret_cast<const char*>(&w), sizeof w);
   if (w >= 0) varmu_->save_warm_state(os);
+}
+
+// A rollback resumes with a cold solve: the warm start (two solutions on the window's planes, the
+// bulk of the state) is not copied at every step for the rare failed one.
+void SteadyStokesFlow::save_rollback_state(std::ostream& os) const {
+  const int k[2] = {wk0_, wk1_}, w = -1;
+  os.write(reinterpret_cast<const char*>(k), sizeof k);
+  os.write(reinterpret_cast<const char*>(&w), sizeof w);
 }
 
 void SteadyStokesFlow::load_state(std::istream& is) {

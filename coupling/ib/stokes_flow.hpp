@@ -46,6 +46,7 @@ public:
   int window_k0() const { return wk0_; }
   int window_k1() const { return wk1_; }
   void save_state(std::ostream& os) const override;
+  void save_rollback_state(std::ostream& os) const override;  // without the warm start
   void load_state(std::istream& is) override;
   // Variable viscosity (cell centred); nullptr returns to the uniform solve.
   bool set_viscosity(const fluid::Field* mu) override;

@@ -24,6 +24,7 @@ struct Section {
   std::string name, bytes;
 };
 
+// The sections but "time" (written from c.time, not copied: it is the bulk of the file).
 std::vector<Section> sections_of(const Checkpoint& c) {
   std::vector<Section> s;
   ByteWriter run, rows;
@@ -31,7 +32,6 @@ std::vector<Section> sections_of(const Checkpoint& c) {
   rows(c.rows);
   s.push_back({"run", run.bytes()});
   s.push_back({"timeseries", rows.bytes()});
-  s.push_back({"time", c.time});
   for (std::size_t k = 0; k < c.bodies.size(); ++k) {
     ByteWriter b;
     b(c.bodies[k].state)(c.bodies[k].checks);
@@ -83,15 +83,39 @@ uint64_t run_fingerprint(const Scene& scene, const std::vector<const meshes::Sur
   return h;
 }
 
+namespace {
+// Writes bytes and carries the file's checksum along (the file is streamed, not assembled).
+struct HashingWriter {
+  std::ostream& o;
+  uint64_t h = fnv1a(kMagic, 8);
+  void put(const char* p, std::size_t n) {
+    o.write(p, static_cast<std::streamsize>(n));
+    h = fnv1a(p, n, h);
+  }
+  void put(uint64_t v) { put(reinterpret_cast<const char*>(&v), sizeof v); }
+  void put(const std::string& x) {
+    put(static_cast<uint64_t>(x.size()));
+    put(x.data(), x.size());
+  }
+};
+}  // namespace
+
+// The same bytes as ByteWriter would give for (count, then name, bytes, checksum per section), with
+// the file's checksum last; the large section (the time stepping's state) is not copied.
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
-  ByteWriter w;
-  const std::vector<Section> s = sections_of(c);
-  w(static_cast<uint64_t>(s.size()));
-  for (const Section& x : s) w(x.name)(x.bytes)(fnv1a(x.bytes.data(), x.bytes.size(), fnv1a(x.name.data(), x.name.size())));
-  const std::string file = std::string(kMagic, 8) + w.bytes();
-  const uint64_t total = fnv1a(file.data(), file.size());
+  std::vector<Section> s = sections_of(c);
+  s.insert(s.begin() + 2, Section{"time", {}});  // (run, timeseries, time, body.k)
   write_atomic(path, [&](std::ostream& o) {
-    o.write(file.data(), static_cast<std::streamsize>(file.size()));
+    o.write(kMagic, 8);
+    HashingWriter w{o};
+    w.put(static_cast<uint64_t>(s.size()));
+    for (const Section& x : s) {
+      const std::string& bytes = x.name == "time" ? c.time : x.bytes;
+      w.put(x.name);
+      w.put(bytes);
+      w.put(fnv1a(bytes.data(), bytes.size(), fnv1a(x.name.data(), x.name.size())));
+    }
+    const uint64_t total = w.h;
     o.write(reinterpret_cast<const char*>(&total), sizeof total);
   });
 }

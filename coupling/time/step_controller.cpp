@@ -197,7 +197,7 @@ void StepController::mark_sound() {
   sound_.hist_t = dense_.times();
   sound_.hist_x = dense_.states();
   sound_.integ = integ_.save_state();
-  sound_.model = model_.save_state();
+  model_.save_rollback_state(sound_.model);  // (its storage reused)
   if (hooks_.keep) hooks_.keep();
   have_sound_ = true;
 }
@@ -236,7 +236,7 @@ std::string StepController::save() const {
   ByteWriter w;
   put(w, st_);
   w(dense_.times())(dense_.states())(integ_.save_state())(model_.save_state());
-  return w.bytes();
+  return w.take();
 }
 
 void StepController::load(const std::string& bytes) {

@@ -34,6 +34,9 @@ public:
   // State carried between steps (a time-stepping flow's fields), for checkpoints and rollbacks.
   virtual std::string save_state() const { return {}; }
   virtual void load_state(const std::string& /*bytes*/) {}
+  // The state of a rollback point (saved at every sound step) into out, whose storage may be reused;
+  // it may leave out what only speeds up the next evaluation (a warm start). load_state reads it.
+  virtual void save_rollback_state(std::string& out) const { out = save_state(); }
 };
 
 }  // namespace capsflow::coupling
