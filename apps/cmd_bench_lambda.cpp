@@ -6,7 +6,8 @@
 // the window, and with the previous fixed tolerance 1e-8, to measure what each saves. Runs are
 // interleaved and repeated (--repeats), medians reported; the machine is shared, so the process's CPU
 // time (all threads) is reported beside the wall time and its ratio is the robust one. The tight
-// references run once (they measure the accuracy, not the time).
+// references run once (they measure the accuracy, not the time). One thread, as `capsflow shear`
+// by default (every OpenMP loop, the shell's too).
 //
 //   capsflow bench lambda --set flow.n=64 --set capsule.refine=3 --t-end 10
 //   capsflow bench lambda --lambda 5 --t-end 2 --savings --json
@@ -20,12 +21,17 @@
 
 #include <sys/resource.h>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include <nlohmann/json.hpp>
 
 #include "apps/command.hpp"
 #include "common/atomic_write.hpp"
 #include "common/error.hpp"
 #include "coupling/run/simulation.hpp"
+#include "fluid/threads.hpp"
 
 namespace capsflow::app {
 namespace {
@@ -68,6 +74,9 @@ double median(std::vector<double> v) {
 }
 
 void run(const Args& a) {
+#ifdef _OPENMP
+  omp_set_num_threads(fluid::threads());  // (the shell's and the diagnostics' loops: one thread, as a run)
+#endif
   coupling::Scene base = coupling::load_scene(a.scene);
   coupling::apply_overrides(base, a.overrides);
   base.time.t_end = a.t_end;

@@ -56,6 +56,7 @@ struct KrylovReport {
   int solves = 0;       // uniform solves in all (Local: iterations + 2, 1 if the first residual is
                         // small enough, + 1 per restart; GMRES: iterations + cycles, + 1 without a guess)
   double rel_residual = 0;
+  double first_residual = 0;  // Local: the relative residual of the (warm) start, before the iterations
   bool converged = false;
 };
 

@@ -264,7 +264,8 @@ double StokesVarMu::driving_norm2(const MacField& f, const Walls& walls) {
       std::fill(du_.w.begin() + b, du_.w.begin() + e + std::ptrdiff_t(pl), 0.0);
     }
     dpi_.resize(g_.cells());  // (zero where N reads it)
-    std::fill(dpi_.begin() + std::ptrdiff_t(std::size_t(c0) * pl), dpi_.begin() + std::ptrdiff_t(std::size_t(c1) * pl), 0.0);
+    if (c1 > c0)
+      std::fill(dpi_.begin() + std::ptrdiff_t(std::size_t(c0) * pl), dpi_.begin() + std::ptrdiff_t(std::size_t(c1) * pl), 0.0);
     Eigen::VectorXd nc;
     defect(du_, dpi_, walls, nc);
     couette_ref2_ = nc.squaredNorm();
@@ -360,6 +361,7 @@ KrylovReport StokesVarMu::solve_local(const MacField& f, MacField& u, Field& p, 
   r = -(r + e0);
   const double ref = std::sqrt(driving_norm2(f, walls)), target = opt_.tol * ref;
   double rn = r.norm();
+  rep.first_residual = ref > 0 ? rn / ref : 0.0;
   if (rn > target) {
     const int m = std::max(opt_.restart, 100);
     const Eigen::Index ne = Eigen::Index(E_.size());

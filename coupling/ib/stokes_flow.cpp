@@ -102,11 +102,14 @@ void SteadyStokesFlow::run(const fluid::MacField& f, fluid::MacField& u, bool ba
   if (u.u.size() != g_.size(fluid::Comp::U)) u = fluid::MacField(g_);
   if (varmu_on_) {
     if (fk1_ > fk0_ && !(background && bg_.driven())) varmu_->set_source_planes(fk0_, fk1_);
-    const fluid::KrylovReport r =
-        varmu_->solve(background ? driving(f) : f, u, p_, walls, use_warm_ && warm_ == int(background));
+    const bool warm = use_warm_ && warm_ == int(background);
+    const fluid::KrylovReport r = varmu_->solve(background ? driving(f) : f, u, p_, walls, warm);
     warm_ = int(background);
     last_krylov_ = r.iterations;
     uniform_solves_ += r.solves;
+    ++vstats_.solves;
+    vstats_.iterations += r.iterations;
+    if (warm) ++vstats_.warm, vstats_.first_residual += r.first_residual;
     if (!r.converged) throw Error("variable-viscosity Stokes solve did not converge (" + std::to_string(r.iterations) +
                                   " iterations, residual " + std::to_string(r.rel_residual) + ")");
   } else if (wk1_ > 0) {

@@ -56,6 +56,13 @@ public:
     if (varmu_) varmu_->set_extrapolation(r);
   }
   int last_krylov_iterations() const { return last_krylov_; }
+  // Variable-viscosity solves of the run's velocities: how many, their Krylov iterations, and of
+  // the warm-started ones the relative residual of the start, summed (cost accounting).
+  struct ViscousStats {
+    long solves = 0, iterations = 0, warm = 0;
+    double first_residual = 0;
+  };
+  const ViscousStats& viscous_stats() const { return vstats_; }
 
 private:
   fluid::Grid g_;
@@ -68,6 +75,7 @@ private:
   fluid::Field p_;
   long solves_ = 0, uniform_solves_ = 0;
   int last_krylov_ = 0;
+  ViscousStats vstats_;
   double rtol_ = 1e-8;
   int warm_ = -1;  // kind of solve the warm state belongs to (1: full, 0: disturbance, -1: none)
   int wk0_ = 0, wk1_ = 0;                    // window of cell planes (wk1_ = 0: none)

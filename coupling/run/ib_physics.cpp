@@ -182,6 +182,13 @@ void IBPhysics::before_checkpoint() {
 // An MPI run adds the ranks, their planes and the split of the run's time (the largest over the ranks).
 void IBPhysics::cost(nlohmann::json& c) const {
   c["uniform_solves_this_process"] = flow_->uniform_solves();
+  if (const auto* steady = dynamic_cast<const SteadyStokesFlow*>(flow_.get()); steady && steady->viscous_stats().solves > 0) {
+    const SteadyStokesFlow::ViscousStats& v = steady->viscous_stats();  // (this process's solves)
+    c["viscous"] = {{"solves", v.solves},
+                    {"iterations_per_solve", double(v.iterations) / double(v.solves)},
+                    {"warm_solves", v.warm},
+                    {"warm_first_residual_mean", v.warm > 0 ? v.first_residual / double(v.warm) : 0.0}};
+  }
   const auto* slab = dynamic_cast<const SlabStokesFlow*>(flow_.get());
   if (!slab) return;
   nlohmann::json m;
