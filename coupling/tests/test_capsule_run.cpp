@@ -429,6 +429,21 @@ TEST_CASE("an exploding step is detected and retried smaller, failing that the r
   CHECK(r["checks"]["passed"] == false);  // and it says the result is not to be trusted
 }
 
+TEST_CASE("viscosity contrast: after a rollback the next solve starts cold, and the run completes") {
+  Scene s = tiny("euler", 3.0);  // as above: explodes, rolls back (the rollback point holds no warm start)
+  s.body().shell.G = 0.003;
+  s.time.dt = 0.1;
+  s.time.dt_min_factor = 1.0 / 64;
+  s.flow.lambda = 5.0;
+  const nlohmann::json r = run_capsule(s, quiet(tmpdir("explode_retry_lambda5")));
+  CHECK(int(r["retries"]) > 0);
+  CHECK(double(r["t"]) == 3.0);
+  const nlohmann::json& v = r["cost"]["viscous"];
+  CHECK(long(v["warm_solves"]) < long(v["solves"]));       // the first solve and those after a rollback
+  CHECK(long(v["warm_solves"]) >= long(v["solves"]) - 1 - int(r["retries"]));
+  CHECK(double(v["warm_first_residual_mean"]) < 1.0);
+}
+
 TEST_CASE("--strict turns a failed run check into a failure exit naming the check") {
   Scene s = tiny("rk2", 0.2);
   s.checks.volume_change = 1e-9;
