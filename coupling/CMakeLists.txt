@@ -73,6 +73,7 @@ set(COUPLING_HEADERS
   bodies/placement.hpp
   bodies/diagnostics.hpp
   bodies/element_family.hpp
+  bodies/global_constraints.hpp
   bodies/shell_structure.hpp
   bodies/stresslet.hpp
   bodies/subdivision_structure.hpp

@@ -31,6 +31,7 @@ struct LawSpec {
 struct ShellSpec {
   LawSpec law;
   double G, thickness, bending_modulus, bending_poisson;
+  double area_constraint, volume_constraint;  // global constraints' moduli (0: none)
   int layers;
   std::string force, element, markers, bending;
   std::optional<double> spontaneous_curvature;  // unset: the reference curvature is stress-free

@@ -40,6 +40,31 @@ T element_volume(const Nodes<T>& X, const std::vector<meshes::P2Values>& basis, 
   return vol;
 }
 
+// Element area int |a1 x a2| and optionally its gradient G (6 x 3): with n = v / |v|,
+// d|v| = n . (da1 x a2 + a1 x da2) = da1 . (a2 x n) + da2 . (n x a1).
+double element_area(const Nodes<double>& X, const std::vector<meshes::P2Values>& basis, const meshes::TriangleRule& rule,
+                    Nodes<double>* G) {
+  using V3 = Eigen::Vector3d;
+  double area = 0;
+  if (G) G->setZero();
+  for (std::size_t k = 0; k < rule.points.size(); ++k) {
+    const auto& B = basis[k];
+    V3 a1 = V3::Zero(), a2 = V3::Zero();
+    for (int I = 0; I < 6; ++I) {
+      a1 += B.dN[0][I] * X.row(I).transpose();
+      a2 += B.dN[1][I] * X.row(I).transpose();
+    }
+    const V3 v = a1.cross(a2);
+    const double j = v.norm(), w = rule.points[k].w;
+    area += w * j;
+    if (G && j > 0) {
+      const V3 n = v / j, g1 = a2.cross(n), g2 = n.cross(a1);
+      for (int I = 0; I < 6; ++I) G->row(I) += (w * (B.dN[0][I] * g1 + B.dN[1][I] * g2)).transpose();
+    }
+  }
+  return area;
+}
+
 }  // namespace
 
 EnclosedVolume::EnclosedVolume(const meshes::SurfaceMesh& mesh)
@@ -48,6 +73,19 @@ EnclosedVolume::EnclosedVolume(const meshes::SurfaceMesh& mesh)
   for (const auto& q : rule_.points) basis_.push_back(b.eval(q.xi1, q.xi2));
   ge_.resize(elems_.size());
   ve_.resize(elems_.size());
+  ae_.resize(elems_.size());
+}
+
+double EnclosedVolume::area(const Points& x, Points* g) const {
+  const int ne = static_cast<int>(elems_.size());
+#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
+  for (int e = 0; e < ne; ++e) {
+    Nodes<double> X;
+    for (int a = 0; a < 6; ++a) X.row(a) = x.row(elems_[e][a]);
+    ae_[e] = element_area(X, basis_, rule_, g ? &ge_[e] : nullptr);
+  }
+  if (g) gather_.gather(ge_, *g);
+  return std::accumulate(ae_.begin(), ae_.end(), 0.0);
 }
 
 double EnclosedVolume::volume(const Points& x) const {

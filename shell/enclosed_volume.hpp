@@ -22,6 +22,9 @@ public:
   double gradient(const Points& x, Points& g) const override;  // returns V
   // Hessian d^2V/dx^2 on the ElementPattern layout (same as ShellModel::tangent).
   const SparseMatrix& hessian(const Points& x) const override;
+  // The surface's area A = int |a_1 x a_2| dxi (the same rule: not exact on a curved element) and,
+  // if g, its gradient dA/dx (the global area constraint).
+  double area(const Points& x, Points* g = nullptr) const;
 
 private:
   std::vector<meshes::Tri6> elems_;
@@ -30,7 +33,7 @@ private:
   ElementGather gather_;
   ElementPattern pattern_;
   mutable std::vector<ElementVector> ge_;
-  mutable std::vector<double> ve_;
+  mutable std::vector<double> ve_, ae_;
   mutable ElementMatrices He_;
   mutable SparseMatrix H_;
 };

@@ -205,6 +205,7 @@ SubdivisionVolume::SubdivisionVolume(const SubdivisionShell& shell, int degree)
   }
   ge_.resize(ne);
   ve_.resize(ne);
+  ae_.resize(ne);
 }
 
 namespace {
@@ -229,7 +230,35 @@ double element_volume(const PatchNodes& X, const std::vector<PatchTable>& basis,
   }
   return vol;
 }
+
+// Element area int |a1 x a2| and optionally its gradient G (n x 3): with n = v / |v|,
+// d|v| = da1 . (a2 x n) + da2 . (n x a1).
+double element_area(const PatchNodes& X, const std::vector<PatchTable>& basis, const meshes::TriangleRule& rule,
+                    PatchNodes* G) {
+  double area = 0;
+  if (G) G->setZero(X.rows(), 3);
+  for (std::size_t k = 0; k < rule.points.size(); ++k) {
+    const PatchTable& b = basis[k];
+    const Eigen::Matrix<double, 2, 3> D = b.middleRows<2>(1) * X;  // rows: a1, a2
+    const Eigen::Vector3d a1 = D.row(0), a2 = D.row(1), v = a1.cross(a2);
+    const double j = v.norm(), w = rule.points[k].w;
+    area += w * j;
+    if (G && j > 0) {
+      const Eigen::Vector3d n = v / j, g1 = a2.cross(n), g2 = n.cross(a1);
+      for (Eigen::Index I = 0; I < X.rows(); ++I) G->row(I) += (w * (b(1, I) * g1 + b(2, I) * g2)).transpose();
+    }
+  }
+  return area;
+}
 }  // namespace
+
+double SubdivisionVolume::area(const Points& x, Points* g) const {
+  const int ne = shell_.num_elements();
+#pragma omp parallel for schedule(static) if (ne >= kParallelMinItems)
+  for (int e = 0; e < ne; ++e) ae_[e] = element_area(shell_.nodes(x, e), basis_[e], *rules_[e], g ? &ge_[e] : nullptr);
+  if (g) assembly_.gather(ge_, *g);
+  return std::accumulate(ae_.begin(), ae_.end(), 0.0);
+}
 
 double SubdivisionVolume::volume(const Points& x) const {
   const int ne = shell_.num_elements();

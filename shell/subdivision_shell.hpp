@@ -79,6 +79,9 @@ public:
   double volume(const Points& x) const override;
   double gradient(const Points& x, Points& g) const override;
   const SparseMatrix& hessian(const Points& x) const override;
+  // The limit surface's area A = int |a_1 x a_2| dxi (the same rule) and, if g, its gradient dA/dx
+  // (the global area constraint).
+  double area(const Points& x, Points* g = nullptr) const;
 
 private:
   const SubdivisionShell& shell_;
@@ -87,7 +90,7 @@ private:
   std::vector<std::vector<PatchTable>> basis_;      // per element, per point
   const PatchAssembly& assembly_;               // the shell's (same pattern as its tangent)
   mutable std::vector<PatchNodes> ge_;
-  mutable std::vector<double> ve_;
+  mutable std::vector<double> ve_, ae_;
   mutable std::vector<Eigen::MatrixXd> He_;
   mutable SparseMatrix H_;
 };

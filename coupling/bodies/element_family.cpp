@@ -11,13 +11,16 @@ namespace {
 
 BodyStructure p2(const BodySpec& spec, const meshes::SurfaceMesh& mesh, const shell::ShellOptions& opt) {
   const auto method = spec.shell.force == "paper" ? shell::IBForceMethod::Paper : shell::IBForceMethod::Nodal;
-  return {std::make_unique<ShellStructure>(mesh, opt, method), mesh.x, mesh};
+  auto s = std::make_unique<ShellStructure>(mesh, opt, method);
+  s->set_global_constraints(spec.shell.area_constraint, spec.shell.volume_constraint);
+  return {std::move(s), mesh.x, mesh};
 }
 
 BodyStructure subdivision(const BodySpec& spec, const meshes::SurfaceMesh& mesh, const shell::ShellOptions& opt) {
   meshes::ControlMesh c = meshes::control_mesh_from(mesh, true);
   c.x = meshes::interpolating_control_points(c, mesh.x);
   auto sub = std::make_unique<SubdivisionStructure>(c, opt, parse_marker_choice(spec.shell.markers));
+  sub->set_global_constraints(spec.shell.area_constraint, spec.shell.volume_constraint);
   BodyStructure b;
   b.markers0 = sub->reference_markers();
   b.surface = sub->surface();

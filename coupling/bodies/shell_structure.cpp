@@ -14,12 +14,26 @@ void ShellStructure::force(const Points& X, Points& F) {
   ++evaluations_;
   if (method_ == shell::IBForceMethod::Nodal) {  // no areas needed: F = -dE/dx
     energy_ = model_.internal_force(X, F);
+    if (gc_.on()) energy_ += add_global_constraints(*measure_, gc_, X, F, tmp_);
     F = -F;
     return;
   }
   ib_.evaluate(X, method_, out_);
   energy_ = out_.energy;
   F = out_.force;
+  if (gc_.on()) {
+    Points g = Points::Zero(F.rows(), 3);
+    energy_ += add_global_constraints(*measure_, gc_, X, g, tmp_);
+    F -= g;
+  }
+}
+
+void ShellStructure::set_global_constraints(double k_area, double k_volume) {
+  gc_ = {k_area, k_volume, 0, 0};
+  if (!gc_.on()) return measure_.reset();
+  measure_ = std::make_unique<shell::EnclosedVolume>(model_.reference());
+  gc_.A0 = measure_->area(model_.reference().x);
+  gc_.V0 = measure_->volume(model_.reference().x);
 }
 
 const Eigen::SparseMatrix<double>* ShellStructure::stiffness(const Points& X) {

@@ -3,7 +3,9 @@
 // default, or the paper's redistribution (66)), stiffness = the shell's consistent tangent.
 #include <memory>
 
+#include "coupling/bodies/global_constraints.hpp"
 #include "coupling/ib/interface.hpp"
+#include "shell/enclosed_volume.hpp"
 #include "shell/ib_force.hpp"
 #include "shell/shell_model.hpp"
 
@@ -21,6 +23,8 @@ public:
   double last_energy() const override { return energy_; }
   bool element_tensions(const Points& X, std::vector<ElementTension>& out) const override;
   long force_evaluations() const { return evaluations_; }
+  // The global area and volume constraints (global_constraints.hpp; moduli in units of E h, E h / a).
+  void set_global_constraints(double k_area, double k_volume);
 
 private:
   shell::ShellModel model_;
@@ -29,6 +33,9 @@ private:
   shell::IBForce out_;
   double energy_ = 0;
   long evaluations_ = 0;
+  GlobalConstraints gc_;
+  std::unique_ptr<shell::EnclosedVolume> measure_;
+  Points tmp_;
 };
 
 }  // namespace capsflow::coupling

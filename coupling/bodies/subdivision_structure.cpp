@@ -35,13 +35,25 @@ Points SubdivisionStructure::control_points(const Points& X) const {
 void SubdivisionStructure::force(const Points& X, Points& F) {
   if (markers_ == MarkerChoice::Control) {
     energy_ = shell_.internal_force(X, F);
+    if (gc_.on()) energy_ += add_global_constraints(*measure_, gc_, X, F, tmp_);
     F = -F;
     return;
   }
-  energy_ = shell_.internal_force(control_points(X), fc_);
+  const Points c = control_points(X);
+  energy_ = shell_.internal_force(c, fc_);
+  if (gc_.on()) energy_ += add_global_constraints(*measure_, gc_, c, fc_, tmp_);
   const Eigen::MatrixXd rhs = -fc_;
   const Eigen::MatrixXd f = lut_.solve(rhs);
   F = f;
+}
+
+void SubdivisionStructure::set_global_constraints(double k_area, double k_volume) {
+  gc_ = {k_area, k_volume, 0, 0};
+  if (!gc_.on()) return measure_.reset();
+  measure_ = std::make_unique<shell::SubdivisionVolume>(shell_);
+  const Points& c0 = shell_.reference_positions();
+  gc_.A0 = measure_->area(c0);
+  gc_.V0 = measure_->volume(c0);
 }
 
 const Eigen::SparseMatrix<double>* SubdivisionStructure::stiffness(const Points& X) {

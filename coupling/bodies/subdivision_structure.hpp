@@ -15,6 +15,7 @@
 
 #include <Eigen/SparseLU>
 
+#include "coupling/bodies/global_constraints.hpp"
 #include "coupling/ib/interface.hpp"
 #include "meshes/control_mesh.hpp"
 #include "meshes/loop_patch.hpp"
@@ -32,6 +33,8 @@ public:
   void force(const Points& X, Points& F) override;
   const Eigen::SparseMatrix<double>* stiffness(const Points& X) override;
   const meshes::SurfaceMesh& surface() const override { return sampling_.mesh; }
+  // The global area and volume constraints on the limit surface (global_constraints.hpp).
+  void set_global_constraints(double k_area, double k_volume);
   void surface_positions(const Points& X, Points& P) const override;
   double last_energy() const override { return energy_; }
   const Points& reference_markers() const { return X0_; }
@@ -46,6 +49,9 @@ private:
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_, lut_;  // L and L^T (limit markers)
   Points X0_, fc_;
   double energy_ = 0;
+  GlobalConstraints gc_;
+  std::unique_ptr<shell::SubdivisionVolume> measure_;
+  Points tmp_;
 };
 
 }  // namespace capsflow::coupling

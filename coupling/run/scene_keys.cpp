@@ -260,6 +260,12 @@ std::vector<KeyDef> shell_keys() {
           "same small-strain bending as by thickness), 1: the mean curvature only (Helfrich-like)")
           .when("the bending is direct", [](const Scene& s, int b) { return direct_bending(s.body(b).shell); }),
       spontaneous_curvature_key(),
+      key("area_constraint", &ShellSpec::area_constraint, 0.0, nonneg(), "E h",
+          "global area constraint k_A: adds k_A (A - A0)^2 / (2 A0) on the surface's total area (A0 the "
+          "reference's; red-cell models' global constraint; 0: none)"),
+      key("volume_constraint", &ShellSpec::volume_constraint, 0.0, nonneg(), "E h / a",
+          "global volume constraint k_V: adds k_V (V - V0)^2 / (2 V0) on the enclosed volume (V0 the reference's; "
+          "0: none)"),
   };
 }
 

@@ -127,3 +127,62 @@ TEST_CASE("a body with the 6-node element keeps the mesh as markers and surface"
   CHECK(b.surface().x == mesh.x);
   CHECK(b.structure().num_markers() == mesh.num_nodes());
 }
+
+// Global area and volume constraints (shell.area_constraint, shell.volume_constraint): the forces
+// are -dE/dX of the shell's energy plus k_A (A - A0)^2 / (2 A0) + k_V (V - V0)^2 / (2 V0), on both
+// element families and both marker choices; with the moduli at 0 the forces are the shell's alone.
+TEST_CASE("global area and volume constraints: forces are -dE/dX of the energy with the penalties") {
+  meshes::ShapeSpec spec;
+  spec.refine = 1;
+  const meshes::SurfaceMesh mesh = meshes::make_shape(spec);
+  for (const std::string family : {"p2", "subdivision limit", "subdivision control"}) {
+    Scene scene = parse_scene("[shell]\nG = 0.1\n", "s.toml");
+    if (family != "p2") {
+      scene.body().shell.element = "subdivision";
+      scene.body().shell.markers = family.substr(12);
+    }
+    Body plain(scene, 0, mesh);
+    scene.body().shell.area_constraint = 50;
+    scene.body().shell.volume_constraint = 20;
+    Body b(scene, 0, mesh);
+    std::mt19937 gen(7);
+    std::uniform_real_distribution<double> U(-1, 1);
+    Points X = b.markers0(), dX(X.rows(), 3);
+    for (int i = 0; i < X.size(); ++i) X.data()[i] *= 1.1 + 0.05 * U(gen);  // inflated: A > A0, V > V0
+    for (int i = 0; i < dX.size(); ++i) dX.data()[i] = U(gen);
+    auto E = [&](const Points& Y) {
+      Points F;
+      b.structure().force(Y, F);
+      return b.structure().last_energy();
+    };
+    Points F, F0;
+    b.structure().force(X, F);
+    plain.structure().force(X, F0);
+    const double h = 1e-6;
+    const double dE = (E(X + h * dX) - E(X - h * dX)) / (2 * h);
+    CHECK(-(F.array() * dX.array()).sum() == doctest::Approx(dE).epsilon(1e-6));
+    // the penalties pull an inflated capsule inwards: the radial force is more negative than the shell's
+    double radial = 0, radial0 = 0;
+    for (Eigen::Index i = 0; i < X.rows(); ++i) {
+      radial += F.row(i).dot(X.row(i).normalized());
+      radial0 += F0.row(i).dot(X.row(i).normalized());
+    }
+    MESSAGE(family << ": radial force " << radial << " against the shell's " << radial0);
+    CHECK(radial < radial0 - 0.1 * std::abs(radial0));
+    // no net force: exact for the area (the basis derivatives sum to zero at every point); the
+    // volume's gradient sums to the quadrature error of int a_1 x a_2 over the closed surface,
+    // zero on the 6-node element (degree-4 rule, exact), not on irregular subdivision patches
+    Points Fa;
+    scene.body().shell.volume_constraint = 0;
+    Body a(scene, 0, mesh);
+    a.structure().force(X, Fa);
+    CHECK(Fa.colwise().sum().norm() < 1e-12 * Fa.norm() * std::sqrt(double(X.rows())));
+    MESSAGE(family << ": net force / |F| with the volume constraint " << F.colwise().sum().norm() / F.norm());
+    CHECK(F.colwise().sum().norm() < (family == "p2" ? 1e-12 : 1e-8) * F.norm() * std::sqrt(double(X.rows())));
+  }
+  const Scene d = parse_scene("", "empty.toml");
+  CHECK(d.body().shell.area_constraint == 0);
+  CHECK(d.body().shell.volume_constraint == 0);
+  CHECK_THROWS_WITH_AS(parse_scene("[shell]\narea_constraint = -1\n", "bad.toml"), doctest::Contains("shell.area_constraint"),
+                       Error);
+}

@@ -12,6 +12,7 @@
 #include "meshes/control_mesh.hpp"
 #include "meshes/sphere.hpp"
 #include "shell/element_tangent.hpp"
+#include "shell/enclosed_volume.hpp"
 #include "shell/shell_model.hpp"
 #include "shell/subdivision_shell.hpp"
 #include "shell/tests/derivative_checks.hpp"
@@ -185,5 +186,44 @@ TEST_CASE("subdivision shell: membrane and bending patch tests on a flat grid") 
     for (int I : inner) rin = std::max(rin, r.segment<3>(3 * I).norm());
     CHECK(rin < 1e-10 * r.cwiseAbs().maxCoeff());
     CHECK(r.cwiseAbs().maxCoeff() > 0);
+  }
+}
+
+// The area functionals of both element families (the global area constraint): a sphere's area,
+// the gradient against central differences, rigid-motion invariance (zero total gradient and
+// moment), and dA/dx . x = 2A (A is homogeneous of degree 2 in x).
+namespace {
+template <class F>
+void check_area_functional(const F& area, const Points& x, double A_ref, double tol_ref) {
+  CHECK(area(x, nullptr) == doctest::Approx(A_ref).epsilon(tol_ref));
+  const Points y = testing::random_deformation(x, 0.1, 5);
+  Points g;
+  const double A = area(y, &g);
+  CHECK(A == doctest::Approx(area(y, nullptr)).epsilon(1e-14));
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> U(-1, 1);
+  Points d(y.rows(), 3);
+  for (int i = 0; i < d.size(); ++i) d.data()[i] = U(gen);
+  const double h = 1e-6;
+  CHECK((area(y + h * d, nullptr) - area(y - h * d, nullptr)) / (2 * h) == doctest::Approx(flat(g).dot(flat(d))).epsilon(1e-8));
+  CHECK(g.colwise().sum().norm() < 1e-12 * g.norm());  // translation
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (Eigen::Index i = 0; i < y.rows(); ++i) moment += Eigen::Vector3d(y.row(i)).cross(Eigen::Vector3d(g.row(i)));
+  CHECK(moment.norm() < 1e-12 * g.norm() * y.norm());  // rotation
+  CHECK(flat(g).dot(flat(y)) == doctest::Approx(2 * A).epsilon(1e-12));  // Euler: degree 2
+}
+}  // namespace
+
+TEST_CASE("area functionals: sphere, gradient against differences, rigid motions, homogeneity") {
+  {
+    const meshes::ControlMesh c = sphere_control(meshes::SphereBase::Octahedron, 2);
+    const SubdivisionShell model(c, options(MooneyRivlin::neo_hookean(3)));
+    const SubdivisionVolume m(model);
+    check_area_functional([&](const Points& x, Points* g) { return m.area(x, g); }, c.x, 4 * M_PI, 2e-3);
+  }
+  {
+    const meshes::SurfaceMesh s = meshes::make_sphere(meshes::SphereBase::Icosahedron, 2);
+    const EnclosedVolume m(s);
+    check_area_functional([&](const Points& x, Points* g) { return m.area(x, g); }, s.x, 4 * M_PI, 2e-3);
   }
 }
