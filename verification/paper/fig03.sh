@@ -13,7 +13,9 @@ run sph_G0.1_Re0 sphere_nh.toml "$T" --set shell.G=0.1
 # thrown to the wall). Capped at the paper's dt = 0.02 (CFL 0.64) there.
 for Re in $(tq "0.01 10" "0.01 0.1 1 10"); do
   cap=()
-  [ "$Re" = 10 ] && cap=(--set time.dt_max=0.02)
+  # the explicit (AB2) advection's stability is not part of the error control: at Re = 1 on 96^3
+  # the adaptive steps (mean 0.06) let it blow up at t = 8.8; dt_max = 0.02 holds on every grid run
+  { [ "$Re" = 10 ] || [ "$Re" = 1 ]; } && cap=(--set time.dt_max=0.02)
   run sph_G0.1_Re${Re}_fast sphere_nh.toml "$T" --set shell.G=0.1 --set flow.Re=$Re "${cap[@]}"
 done
 for Re in $(tq "0.01" "0.01 0.1 1 10"); do
