@@ -7,8 +7,11 @@ motion (table.py's criterion: tank-treading if theta turns at < 5 % of alpha's r
     quartiles of the measured cells within a factor 1.3 of the run's shear rate;
   - the threshold stresses of Fischer & Korzeniewski 2013 and Abkarian et al. 2007: per viscosity,
     the model's bracket [largest stress that does not tank-tread, smallest that does] against the
-    measured range.
-Prints both tables; writes experiments.{csv,json,png} into the run folder.
+    measured range;
+  - the inclination of tank-treading cells of Fischer & Korzeniewski 2015 at 10.7 and 23.9 mPa s:
+    the mean theta over the second half of each tank-treading run at those viscosities against the
+    measured angles within a factor 1.5 of its shear rate.
+Prints the three tables; writes experiments.{csv,json,png} into the run folder.
 
     /usr/bin/python3 verification/rbc_shear/experiments_table.py out/verification/rbc_shear_exp
 """
@@ -41,10 +44,13 @@ def run_row(folder):
     rw, turns = tb.whole_turns(ts["t"], ts["alpha"], t0)
     mu, g = tb.cell_key(folder, "mu_plasma_mPa_s"), s["physical"]["shear_rate_per_s"]
     f = abs(rw) / (2 * math.pi) if rw is not None else float("nan")
+    half = ts["t"] >= 0.5 * ts["t"][-1]
+    th = ts["theta"][half] / math.pi
+    th_mean = float(np.degrees(math.pi * ((th + 0.5) % 1.0 - 0.5).mean()))  # folded into (-90, 90] deg
     return dict(run=os.path.basename(folder), mu_out_mPa_s=mu, shear_rate_per_s=g, stress_Pa=mu * 1e-3 * g,
                 G=s["G"], lambda_=s["lambda"], grid=s["grid"], markers=s["markers"], t_end=s["t"], wall_s=round(s["cost"]["wall_seconds"], 1),
                 f_membrane_over_rate=f, membrane_turns=turns, omega_orientation_over_rate=abs(rt),
-                orientation_over_membrane=abs(rt) / abs(ra), motion=tb.motion(ra, rt), **tb.ranges(ts, 0.5 * ts["t"][-1]))
+                orientation_over_membrane=abs(rt) / abs(ra), motion=tb.motion(ra, rt), theta_deg_mean_second_half=th_mean, **tb.ranges(ts, 0.5 * ts["t"][-1]))
 
 
 def ttf_table(rows):
@@ -81,6 +87,27 @@ def threshold_table(rows):
         br = (f"[{lo:.3g}, {hi:.3g}]" if lo is not None and hi is not None else
               f"< {hi:.3g}" if hi is not None else f"> {lo:.3g}")
         print(f"| {mu:g} | {runs} | {br} | {', '.join(f'{m:.3f}' for m in meas)} ({', '.join(src)}) |")
+    return out
+
+
+def inclination_table(rows):
+    """The tank-treading runs at the viscosities of the inclination data: the mean inclination over
+    the run's second half against the measured angles of the cells within a factor 1.5 of the rate."""
+    exp = read_ref("fischer2015_rbc_inclination.csv")
+    out = []
+    print("| η_out (mPa s) | shear rate (1/s) | θ, model (deg, mean of the second half) | measured (deg): min … max, points within ×1.5 |")
+    print("|---|---|---|---|")
+    for r in sorted(rows, key=lambda r: (r["mu_out_mPa_s"], r["shear_rate_per_s"], r["markers"])):
+        if r["motion"] != "tank-treading":
+            continue
+        mu, g = r["mu_out_mPa_s"], r["shear_rate_per_s"]
+        near = [float(e[k]) for e in exp for k in e if k.startswith("angle") and e[k]
+                and abs(float(e["eta_out_mPa_s"]) - mu) < 0.5 and g / 1.5 <= float(e["shear_rate"]) <= g * 1.5]
+        if not near:
+            continue
+        out.append(dict(run=r["run"], mu_out_mPa_s=mu, shear_rate_per_s=g, model_deg=r["theta_deg_mean_second_half"],
+                        measured_min=min(near), measured_max=max(near), points=len(near)))
+        print(f"| {mu:g} | {g:g} | {r['theta_deg_mean_second_half']:.1f} | {min(near):.1f} … {max(near):.1f}, {len(near)} |")
     return out
 
 
@@ -131,8 +158,10 @@ def main():
     ttf = ttf_table(rows)
     print()
     thr = threshold_table(rows)
+    print()
+    inc = inclination_table(rows)
     with open(os.path.join(out, "experiments.json"), "w") as f:
-        json.dump({"runs": rows, "ttf": ttf, "threshold": thr}, f, indent=1)
+        json.dump({"runs": rows, "ttf": ttf, "threshold": thr, "inclination": inc}, f, indent=1)
     with open(os.path.join(out, "experiments.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0]))
         w.writeheader()
