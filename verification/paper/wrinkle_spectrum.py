@@ -119,8 +119,9 @@ def band_rms(P, lo, hi):
 def mesh_comparison(spec):
     """Per shape, bending and time (5, 20): the two meshes side by side. Prints the table."""
     out = []
-    print(f"| shape | bending | γ̇t | rms l = 8…32, refine 3 / 4 (a) | ratio | rms l = 16…32, ratio 3 / 4 | "
-          f"mean degree l = 8…32, 3 / 4 | rms l > 32 / rms l = 8…32, refine 4 |")
+    lo, hi, mid = L_WRINKLE, L_BAND_TOP, 2 * L_WRINKLE
+    print(f"| shape | bending | γ̇t | rms l = {lo}…{hi}, refine 3 / 4 (a) | ratio | rms l = {mid}…{hi}, ratio 3 / 4 | "
+          f"mean degree l = {lo}…{hi}, 3 / 4 | rms l > {hi} / rms l = {lo}…{hi}, refine 4 |")
     print("|---|---|---|---|---|---|---|---|")
     order = {"6-node, by thickness": 0, "subdivision, K_b = 4.44e-5": 1, "subdivision, K_b = 2e-4": 2,
              "subdivision, K_b = 0.001": 3}
@@ -139,9 +140,9 @@ def mesh_comparison(spec):
         mean = [float((l[L_WRINKLE:] * P[L_WRINKLE:L_BAND_TOP + 1]).sum() / P[L_WRINKLE:L_BAND_TOP + 1].sum()) for P in (P3, P4)]
         shape, kind, _ = describe(name)
         r = {"shape": shape, "bending": kind, "t": float(t),
-             "rms_8_32": [band_rms(P3, 8, 32), band_rms(P4, 8, 32)],
-             "rms_16_32": [band_rms(P3, 16, 32), band_rms(P4, 16, 32)], "mean_degree_8_32": mean,
-             "above_32_over_band_refine4": band_rms(P4, 33, len(P4) - 1) / band_rms(P4, 8, 32)}
+             "rms_8_32": [band_rms(P3, lo, hi), band_rms(P4, lo, hi)],
+             "rms_16_32": [band_rms(P3, mid, hi), band_rms(P4, mid, hi)], "mean_degree_8_32": mean,
+             "above_32_over_band_refine4": band_rms(P4, hi + 1, len(P4) - 1) / band_rms(P4, lo, hi)}
         out.append(r)
         print(f"| {shape} | {kind} | {t} | {r['rms_8_32'][0]:.4f} / {r['rms_8_32'][1]:.4f} | "
               f"{r['rms_8_32'][0] / r['rms_8_32'][1]:.2f} | {r['rms_16_32'][0] / r['rms_16_32'][1]:.2f} | "
