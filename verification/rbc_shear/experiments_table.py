@@ -72,21 +72,23 @@ def ttf_table(rows):
 def threshold_table(rows):
     exp = read_ref("rbc_tt_tb_threshold_fischer2013_abkarian2007.csv")
     out = []
-    print("| η_out (mPa s) | runs: stress (Pa) → motion | model threshold bracket (Pa) | measured (Pa) |")
-    print("|---|---|---|---|")
-    for mu in sorted({r["mu_out_mPa_s"] for r in rows if r["run"].startswith("thr")}):
-        rs = sorted((r for r in rows if r["run"].startswith("thr") and r["mu_out_mPa_s"] == mu), key=lambda r: r["stress_Pa"])
+    print("| η_out (mPa s) | grid / markers | runs: stress (Pa) → motion | model threshold bracket (Pa) | measured (Pa) |")
+    print("|---|---|---|---|---|")
+    for mu, markers in sorted({(r["mu_out_mPa_s"], r["markers"]) for r in rows if r["run"].startswith("thr")}):
+        rs = sorted((r for r in rows if r["run"].startswith("thr") and r["mu_out_mPa_s"] == mu and r["markers"] == markers),
+                    key=lambda r: r["stress_Pa"])
         below = [r["stress_Pa"] for r in rs if r["motion"] != "tank-treading"]
         above = [r["stress_Pa"] for r in rs if r["motion"] == "tank-treading"]
         lo, hi = (max(below) if below else None), (min(above) if above else None)
         meas = sorted(float(e["tau_threshold_Pa"]) for e in exp if abs(float(e["eta_out_mPa_s"]) - mu) < 0.5)
         src = sorted({e["source"] for e in exp if abs(float(e["eta_out_mPa_s"]) - mu) < 0.5})
-        out.append(dict(mu_out_mPa_s=mu, runs=[(r["stress_Pa"], r["motion"]) for r in rs], model_lo=lo, model_hi=hi,
+        out.append(dict(mu_out_mPa_s=mu, grid=rs[0]["grid"], markers=markers, runs=[(r["stress_Pa"], r["motion"]) for r in rs],
+                        model_lo=lo, model_hi=hi,
                         measured=meas, sources=src))
         runs = ", ".join(f"{r['stress_Pa']:.3g} → {r['motion']}" for r in rs)
         br = (f"[{lo:.3g}, {hi:.3g}]" if lo is not None and hi is not None else
               f"< {hi:.3g}" if hi is not None else f"> {lo:.3g}")
-        print(f"| {mu:g} | {runs} | {br} | {', '.join(f'{m:.3f}' for m in meas)} ({', '.join(src)}) |")
+        print(f"| {mu:g} | {rs[0]['grid']}³ / {markers} | {runs} | {br} | {', '.join(f'{m:.3f}' for m in meas)} ({', '.join(src)}) |")
     return out
 
 
@@ -134,7 +136,7 @@ def plot(rows, out):
                  color="0.4", ms=6)
     colour = {"tank-treading": "C2", "intermediate": "C1", "tumbling": "C0"}
     for r in rows:
-        if r["run"].startswith("thr"):
+        if r["run"].startswith("thr") and not r["run"].endswith("_fine"):
             b.loglog(r["mu_out_mPa_s"] * 1.04, r["stress_Pa"], "o", color=colour[r["motion"]], ms=7)
     for m, c in colour.items():
         b.plot([], [], "o", color=c, label=f"capsflow: {m}")
