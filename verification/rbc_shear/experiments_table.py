@@ -97,8 +97,8 @@ def inclination_table(rows):
     the run's second half against the measured angles of the cells within a factor 1.5 of the rate."""
     exp = read_ref("fischer2015_rbc_inclination.csv")
     out = []
-    print("| η_out (mPa s) | shear rate (1/s) | θ, model (deg, mean of the second half) | measured (deg): min … max, points within ×1.5 |")
-    print("|---|---|---|---|")
+    print("| η_out (mPa s) | shear rate (1/s) | grid / markers | θ, model (deg, mean of the second half) | measured (deg): min … max, points within ×1.5 |")
+    print("|---|---|---|---|---|")
     for r in sorted(rows, key=lambda r: (r["mu_out_mPa_s"], r["shear_rate_per_s"], r["markers"])):
         if r["motion"] != "tank-treading":
             continue
@@ -107,9 +107,9 @@ def inclination_table(rows):
                 and abs(float(e["eta_out_mPa_s"]) - mu) < 0.5 and g / 1.5 <= float(e["shear_rate"]) <= g * 1.5]
         if not near:
             continue
-        out.append(dict(run=r["run"], mu_out_mPa_s=mu, shear_rate_per_s=g, model_deg=r["theta_deg_mean_second_half"],
+        out.append(dict(run=r["run"], mu_out_mPa_s=mu, shear_rate_per_s=g, markers=r["markers"], model_deg=r["theta_deg_mean_second_half"],
                         measured_min=min(near), measured_max=max(near), points=len(near)))
-        print(f"| {mu:g} | {g:g} | {r['theta_deg_mean_second_half']:.1f} | {min(near):.1f} … {max(near):.1f}, {len(near)} |")
+        print(f"| {mu:g} | {g:g} | {r['grid']}³ / {r['markers']} | {r['theta_deg_mean_second_half']:.1f} | {min(near):.1f} … {max(near):.1f}, {len(near)} |")
     return out
 
 
